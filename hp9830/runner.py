@@ -1,7 +1,7 @@
 """`hp9830 run` and `hp9830 list`, and the Python API ``hp9830.run``.
 
     hp9830 run PROG.bas [--inputs FILE] [--outdir DIR] [--auto-cont]
-                        [--max-steps N] [--timeout S]
+                        [--max-steps N] [--timeout S] [--at-keyboard]
     hp9830 list PROG.bas
 
 ``run`` types the program in (lines the machine rejects are reported, as it does, and
@@ -70,13 +70,15 @@ def run(source: str, inputs: Iterable[str] | str | None = None, *, auto_cont: bo
 
 
 def run_program(source: str, keyboard: Keyboard, *, auto_cont: bool = False,
-                max_steps: int = 10_000_000, timeout: float | None = None) -> Result:
+                max_steps: int = 10_000_000, timeout: float | None = None,
+                at_keyboard: bool = False) -> Result:
+    """Type the program in and press RUN (or, ``at_keyboard``, leave every key, RUN
+    included, to the keyboard script, as a recorded console session does)."""
     program = parse_program(source)
     machine = Machine(program, keyboard, max_steps=max_steps, timeout=timeout, auto_cont=auto_cont)
-    result = Result(entry_errors=[e.message() for e in program.entry_errors],
-                    entry_errors_text=entry_error_text(program))
+    result = Result()
     try:
-        halt = machine.run()
+        halt = machine.attend() if at_keyboard else machine.run()
         if machine.final_error is not None:
             result.error = machine.final_error.message()
             result.exit_code = 1
@@ -97,6 +99,8 @@ def run_program(source: str, keyboard: Keyboard, *, auto_cont: bool = False,
     except RecursionError:
         result.error = "ERROR 2 (memory overflow: expressions or functions nested too deeply)"
         result.exit_code = 1
+    result.entry_errors = [e.message() for e in program.entry_errors]    # lines typed later too
+    result.entry_errors_text = entry_error_text(program)
     if program.entry_errors and result.exit_code == 0:
         result.exit_code = 1
     result.printer = machine.printer.text()
@@ -148,6 +152,8 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--auto-cont", action="store_true", help="press CONT at every STOP")
     r.add_argument("--max-steps", type=_positive_int, default=10_000_000, help="stop after N statements (default 10 million)")
     r.add_argument("--timeout", type=_positive_seconds, default=None, help="stop after S seconds")
+    r.add_argument("--at-keyboard", action="store_true",
+                   help="do not press RUN: the script does everything (a recorded console session)")
     lst = sub.add_parser("list", help="print the program as LIST would")
     lst.add_argument("program", type=Path)
     return p
@@ -175,7 +181,7 @@ def main(argv: list[str]) -> int:
         return 2
     try:
         result = run_program(source, keyboard, auto_cont=args.auto_cont, max_steps=args.max_steps,
-                             timeout=args.timeout)
+                             timeout=args.timeout, at_keyboard=args.at_keyboard)
     except Exception as err:  # a defect of the emulator, never the program's fault
         print(f"hp9830: internal error ({type(err).__name__}: {err}); please report it with the program",
               file=sys.stderr)

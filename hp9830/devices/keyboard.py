@@ -4,15 +4,19 @@ One action per line, used each time the machine waits for the operator:
 
 * a plain line such as ``3,4`` is typed, then EXECUTE (answers INPUT);
 * ``@CONT`` presses CONT; ``@TYPE text`` types a command (``@TYPE LIST``) and EXECUTE;
+* ``@LINE text`` types a program line and END OF LINE (stored, or refused with its error);
 * ``@CHARS text`` presses the keys of text without EXECUTE (LETTER mode draws them);
 * ``@KEY k1 k2 ...`` presses single keys: EXECUTE, STOP, CONT, LEFT, RIGHT, UP, DOWN, SPACE;
 * ``@PAPER`` is the operator putting a new sheet on the plotter;
+* ``@STOP n`` presses STOP while the program runs, once the machine has carried out n
+  statements since it was switched on (how a recorded session keeps the moment);
 * ``@NOW action`` is the same action (the oracle's mark for a key pressed while busy).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Callable
 
 KEYS = {"EXECUTE", "STOP", "CONT", "LEFT", "RIGHT", "UP", "DOWN", "SPACE", "CLEAR", "RUN",
         "END", "STEP"}
@@ -24,9 +28,13 @@ class ScriptError(Exception):
     line: int | None = None        # the program line that was waiting, when known
 
 
+class StopPressed(Exception):
+    """The STOP key was pressed while the machine waited for the keyboard (INPUT)."""
+
+
 @dataclass(frozen=True)
 class Action:
-    kind: str              # "value" "cont" "type" "chars" "keys" "paper"
+    kind: str              # "value" "cont" "type" "line" "chars" "keys" "paper" "stop"
     text: str = ""
     keys: tuple[str, ...] = ()
     line: int = 0
@@ -47,10 +55,17 @@ def parse_action(raw: str, number: int = 0) -> Action:
         return Action("cont", target, line=number)
     if word == "TYPE":
         return Action("type", rest, line=number)
+    if word == "LINE":
+        return Action("line", rest, line=number)
     if word == "CHARS":
         return Action("chars", rest, line=number)
     if word == "PAPER":
         return Action("paper", line=number)
+    if word == "STOP":
+        count = rest.strip()
+        if not (count.isascii() and count.isdigit()):
+            raise ScriptError(f"keyboard script line {number}: @STOP takes a statement count, not {count!r}")
+        return Action("stop", count, line=number)
     if word == "KEY":
         keys = tuple(k.upper() for k in rest.split())
         unknown = [k for k in keys if k not in KEYS]
@@ -60,8 +75,25 @@ def parse_action(raw: str, number: int = 0) -> Action:
     raise ScriptError(f"keyboard script line {number}: unknown action @{word}")
 
 
+def script_line(action: Action) -> str:
+    """The keyboard-script line of an action (``parse_action`` reads it back)."""
+    if action.kind == "value":
+        return "@TYPE " + action.text if action.text.startswith("@") else action.text
+    if action.kind == "keys":
+        return "@KEY " + " ".join(action.keys)
+    if action.kind in ("cont", "stop"):
+        return f"@{action.kind.upper()} {action.text}".rstrip()
+    if action.kind == "paper":
+        return "@PAPER"
+    return f"@{action.kind.upper()} {action.text}"
+
+
 class Keyboard:
     """Hands out the script's actions one at a time."""
+
+    #: a live keyboard's STOP key, asked now and then while a program runs with the
+    #: number of statements carried out so far (None: nobody can press it)
+    stop_pressed: Callable[[int], bool] | None = None
 
     def __init__(self, actions: list[Action] | None = None) -> None:
         self._actions = list(actions or [])
@@ -83,10 +115,17 @@ class Keyboard:
     def from_lines(cls, lines: list[str]) -> "Keyboard":
         return cls([parse_action(line, n) for n, line in enumerate(lines, 1)])
 
-    def next(self) -> Action | None:
-        """The next action, or None when the script is exhausted."""
+    def next(self, waiting: str = "halt") -> Action | None:
+        """The next action, or None when the script is exhausted; ``waiting`` says what
+        the machine waits for: "halt" (a command), "input" (INPUT) or "letter" (LETTER)."""
         if self._next >= len(self._actions):
             return None
         action = self._actions[self._next]
         self._next += 1
         return action
+
+    def stop_point(self) -> int | None:
+        """When the next action is ``@STOP n``: n, the statement count it stops at."""
+        if self._next < len(self._actions) and self._actions[self._next].kind == "stop":
+            return int(self._actions[self._next].text)
+        return None

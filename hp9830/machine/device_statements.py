@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 from decimal import Decimal
 
-from ..devices.keyboard import ScriptError
+from ..devices.keyboard import ScriptError, StopPressed
 from .errors import BasicError
 from .format_spec import format_label, write_lines
 from .formatting import PrintLayout, format_number
@@ -114,13 +114,15 @@ class DeviceStatements:
         remaining = list(targets)
         self.display.show(self.close_disp_line() + "?")
         while remaining:
-            action = self.keyboard.next()
+            action = self.keyboard.next("input")
             while action is not None and action.kind == "paper":
                 if self.plotter is not None:
                     self.plotter.new_sheet()
-                action = self.keyboard.next()
+                action = self.keyboard.next("input")
             if action is None:
                 raise KeyboardWait("waiting for INPUT, and the keyboard script has no more answers")
+            if action.kind == "stop" or (action.kind == "keys" and action.keys[0] == "STOP"):
+                raise StopPressed
             if action.kind not in ("value", "type"):
                 raise ScriptError(f"keyboard script line {action.line}: the machine waits for INPUT "
                                   f"but the script gives @{action.kind.upper()}")
@@ -195,7 +197,7 @@ class DeviceStatements:
         self.display.show(self.display.text + "?")
         p.letter_begin()
         while True:
-            action = self.keyboard.next()
+            action = self.keyboard.next("letter")
             if action is None:
                 raise KeyboardWait("waiting in LETTER mode, and the keyboard script has no more keys")
             if action.kind == "paper":

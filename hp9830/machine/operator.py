@@ -1,4 +1,5 @@
-"""The operator at the keyboard while the machine waits: CONT, RUN, LIST, calculator mode.
+"""The operator at the keyboard while the machine waits: CONT, RUN, STEP, LIST, program
+lines (END OF LINE), calculator mode.
 
 Mixed into ``Machine``: each time the run halts (STOP, END, an error) the next actions of
 the keyboard script are carried out here until one makes the program go on.
@@ -10,7 +11,7 @@ from typing import TYPE_CHECKING, Optional
 from ..language import ast
 from ..language.entry import squeeze
 from ..language.listing import list_line
-from ..language.parser import parse_statement
+from ..language.parser import enter_line, parse_statement
 from .compiler import Compiler
 from .memory import free_words_after_run
 from .errors import BasicError
@@ -32,7 +33,7 @@ class OperatorPanel:
             return halt.resume
         self.display.idle()
         while True:
-            action = self.keyboard.next()
+            action = self.keyboard.next("halt")
             if action is None:
                 if halt.error is not None:
                     self.final_error = halt.error
@@ -49,6 +50,12 @@ class OperatorPanel:
                 continue
             if action.kind == "keys" and action.keys[0] == "RUN":
                 return self.restart()
+            if action.kind == "keys" and action.keys[0] == "STEP":
+                self.single_step = True
+                return self.cont(halt, "")
+            if action.kind == "line":
+                self.store_line(action.text)
+                continue
             if action.kind in ("type", "value"):
                 resume = self.command(action.text, halt)
                 if resume is not None:
@@ -125,6 +132,17 @@ class OperatorPanel:
         pending, self.arith.pending = self.arith.pending, None
         if pending is not None:      # a recoverable error: the message, then the value used
             self.display.show(f"{BasicError(pending.code).message()}  {self.display.text}")
+
+    def store_line(self, text: str) -> None:
+        """END OF LINE: a numbered line is stored after the entry check (a bare number
+        deletes its line); a refused line shows the machine's error."""
+        self.display.type_keys(text.strip())
+        refused = len(self.program.entry_errors)
+        enter_line(self.program, text)
+        if len(self.program.entry_errors) > refused:
+            self.display.show(self.program.entry_errors[-1].message())
+        else:
+            self.display.show("")
 
     def list_program(self) -> None:
         for text in [""] + [list_line(line) for line in self.program.ordered()] + [""]:

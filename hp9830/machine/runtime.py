@@ -13,7 +13,7 @@ from decimal import Decimal
 from typing import Callable, Optional
 
 from ..devices.display import Display
-from ..devices.keyboard import Keyboard, ScriptError
+from ..devices.keyboard import Keyboard, ScriptError, StopPressed
 from ..devices.printer import Printer
 from ..language import ast
 from ..language.parser import Program
@@ -73,6 +73,7 @@ class Machine(OperatorPanel, DeviceStatements):
         self.data: list[tuple[int, object]] = []
         self.data_pointer = 0
         self.steps = 0
+        self.single_step = False
         self.final_error: BasicError | None = None
         self.lines: list[ast.Line] = []
         self.ops: list = []
@@ -159,14 +160,30 @@ class Machine(OperatorPanel, DeviceStatements):
         ops, lines, arith = self.ops, self.lines, self.arith
         count = len(ops)
         deadline = time.monotonic() + self.timeout if self.timeout else None
-        steps, limit = self.steps, self.max_steps
+        steps = self.steps
+        stop_at = self.keyboard.stop_point()       # a STOP the script presses while running
+        limit = self.max_steps if stop_at is None else min(self.max_steps, stop_at)
+        single, self.single_step = self.single_step, False      # the STEP key: one line
+        if single:
+            limit = min(limit, steps + 1)
+        stop_pressed = self.keyboard.stop_pressed   # the live STOP key, when there is one
         try:
             while pc < count:
                 steps += 1
                 if steps > limit:
-                    raise RunLimit(f"step limit of {limit} statements reached in line {lines[pc].number}")
-                if deadline is not None and not steps & 0x3FF and time.monotonic() > deadline:
-                    raise RunLimit(f"time limit of {self.timeout} s reached in line {lines[pc].number}")
+                    steps -= 1
+                    if stop_at is not None and steps >= stop_at:
+                        self.keyboard.next("running")
+                        return Halt("stop", pc, lines[pc].number)
+                    if single:
+                        return Halt("stop", pc, lines[pc].number)
+                    raise RunLimit(f"step limit of {self.max_steps} statements reached in line {lines[pc].number}")
+                if not steps & 0xFF:
+                    if stop_pressed is not None and stop_pressed(steps - 1):
+                        steps -= 1
+                        return Halt("stop", pc, lines[pc].number)
+                    if deadline is not None and time.monotonic() > deadline:
+                        raise RunLimit(f"time limit of {self.timeout} s reached in line {lines[pc].number}")
                 nxt = ops[pc]()
                 if arith.pending is not None:
                     err = arith.pending
@@ -189,6 +206,8 @@ class Machine(OperatorPanel, DeviceStatements):
             err.line = lines[pc].number
             self.display.show(err.message())
             return Halt("error", 0, err.line, err)
+        except StopPressed:
+            return Halt("stop", pc, lines[pc].number)      # CONT waits at the same line again
         except (KeyboardWait, ScriptError) as wait:
             wait.line = lines[pc].number
             raise
@@ -205,7 +224,13 @@ class Machine(OperatorPanel, DeviceStatements):
         self.display.show("RUN")
         self.display.show("")
         self.load()
-        halt = self.execute(0)
+        return self.attend(self.execute(0))
+
+    def attend(self, halt: Halt | None = None) -> Halt:
+        """The operator at the keyboard until the keyboard has nothing more; without a
+        halt the machine has just been switched on (nothing to CONT)."""
+        if halt is None:
+            halt = Halt("end", 0)
         while True:
             resume = self.operator(halt)
             if resume is None:
