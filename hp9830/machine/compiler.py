@@ -7,7 +7,7 @@ or the position to continue at.
 from __future__ import annotations
 
 from decimal import ROUND_HALF_UP, Decimal
-from typing import TYPE_CHECKING, Callable, Optional
+from typing import Callable, Optional
 
 from ..language import ast
 from .errors import BasicError
@@ -15,8 +15,7 @@ from .expressions import ExpressionCompiler
 from .formatting import NumberFormat
 from .storage import subscript
 
-if TYPE_CHECKING:
-    from .runtime import Machine
+from .state import MachineState
 
 Op = Callable[[], Optional[int]]
 
@@ -30,7 +29,7 @@ class Stop(Exception):
 
 
 class Compiler:
-    def __init__(self, machine: "Machine") -> None:
+    def __init__(self, machine: MachineState) -> None:
         self.m = machine
         self.x = ExpressionCompiler(machine)
         self.lines = machine.lines

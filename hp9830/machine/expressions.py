@@ -8,22 +8,21 @@ handed to eval/exec.
 from __future__ import annotations
 
 from decimal import Decimal
-from typing import TYPE_CHECKING, Callable
+from typing import Callable
 
 from ..language import ast
 from .errors import BasicError
 from .numbers import ONE, PI, ZERO, leading_constant
 from .storage import subscript
 
-if TYPE_CHECKING:
-    from .runtime import Machine
+from .state import MachineState
 
 Num = Callable[[], Decimal]
 Text = Callable[[], str]
 
 
 class ExpressionCompiler:
-    def __init__(self, machine: "Machine") -> None:
+    def __init__(self, machine: MachineState) -> None:
         self.m = machine
 
     # -- numeric --------------------------------------------------------------------

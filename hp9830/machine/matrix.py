@@ -10,22 +10,20 @@ gives -0.045144589 where the machine printed -0.045144590).
 from __future__ import annotations
 
 from decimal import Decimal
-from typing import TYPE_CHECKING
 
 from .errors import BasicError
 from .formatting import format_number
 from .numbers import ONE, ZERO
 from .storage import NumArray, subscript
 
-if TYPE_CHECKING:
-    from ..language import ast
-    from .runtime import Machine
+from ..language import ast
+from .state import MachineState
 
 Matrix = list[list[Decimal]]
 
 
 class MatrixROM:
-    def __init__(self, machine: "Machine") -> None:
+    def __init__(self, machine: MachineState) -> None:
         self.m = machine
 
     def array(self, name: str) -> NumArray:
@@ -69,7 +67,7 @@ class MatrixROM:
             raise BasicError(66)
         return self._determinant(a)
 
-    def assign(self, st: "ast.MatAssign", scalar: Decimal | None, dims: list[int]) -> None:
+    def assign(self, st: ast.MatAssign, scalar: Decimal | None, dims: list[int]) -> None:
         target = self.m.arrays.get(st.target)
         if target is None:
             raise BasicError(41)

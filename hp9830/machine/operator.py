@@ -6,7 +6,7 @@ the keyboard script are carried out here until one makes the program go on.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Optional
+from typing import Optional
 
 from ..language import ast
 from ..language.entry import squeeze
@@ -16,9 +16,7 @@ from .compiler import Compiler
 from .memory import free_words_after_run
 from .errors import BasicError
 from .numbers import RND_SEED
-
-if TYPE_CHECKING:
-    from .runtime import Halt
+from .state import Halt
 
 #: statements the keyboard may execute directly (others are ERROR 3 there)
 KEYBOARD_STATEMENTS = (ast.Print, ast.Disp, ast.Let, ast.NumberMode, ast.AngleMode, ast.Write)
@@ -63,7 +61,7 @@ class OperatorPanel:
                 continue
             # other keys and characters at a halt do nothing useful: ignore them
 
-    def cont(self, halt: "Halt", target: str) -> Optional[int]:
+    def cont(self, halt: Halt, target: str) -> Optional[int]:
         """CONT [n]: where the program goes on, or None if the command is refused."""
         target = target.strip()
         if target:

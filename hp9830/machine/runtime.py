@@ -8,9 +8,8 @@ in ``device_statements.py``; the devices themselves in ``hp9830.devices``.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
 from decimal import Decimal
-from typing import Callable, Optional
+from typing import Callable
 
 from ..devices.display import Display
 from ..devices.keyboard import Keyboard, ScriptError, StopPressed
@@ -24,6 +23,7 @@ from .formatting import NumberFormat, PrintLayout
 from .matrix import MatrixROM
 from .numbers import Arithmetic
 from .operator import OperatorPanel
+from .state import Halt
 from .storage import NumArray, StrVar
 
 
@@ -35,14 +35,6 @@ FN_NESTING = 60
 
 class RunLimit(Exception):
     """The step or time limit stopped a runaway program."""
-
-
-@dataclass
-class Halt:
-    kind: str                  # "stop" "end" "error" "recoverable"
-    resume: int                # position CONT continues at
-    line: Optional[int] = None
-    error: Optional[BasicError] = None
 
 
 class Machine(OperatorPanel, DeviceStatements):

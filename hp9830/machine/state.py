@@ -1,0 +1,62 @@
+"""What the compiled statements see of the machine: a Protocol, and the halt record.
+
+The compiler, the expression compiler and the ROM modules build closures over the
+running machine; they name it through ``MachineState`` so that none of them imports
+``runtime`` (which imports them).  ``Halt`` is what a run returns when the machine
+waits for the operator.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from decimal import Decimal
+from typing import Any, Callable, Optional, Protocol
+
+from ..language import ast
+from .errors import BasicError
+from .formatting import NumberFormat, PrintLayout
+from .storage import NumArray, StrVar
+
+
+@dataclass
+class Halt:
+    kind: str                  # "stop" "end" "error" "recoverable"
+    resume: int                # position CONT continues at
+    line: Optional[int] = None
+    error: Optional[BasicError] = None
+
+
+class MachineState(Protocol):
+    """The run-time state and services of the mainframe that statements use."""
+
+    arith: Any                                  # the arithmetic unit (numbers.Arithmetic)
+    number_format: NumberFormat
+    print_layout: PrintLayout
+    scalars: dict[str, Decimal]
+    arrays: dict[str, NumArray]
+    strings: dict[str, StrVar]
+    gosub_stack: list[int]
+    for_stack: list[tuple]
+    data: list[tuple[int, object]]
+    data_pointer: int
+    lines: list[ast.Line]
+    matrices: Any                               # the Matrix ROM's statements
+
+    def array_getter(self, name: str, dims: int) -> Callable[[], NumArray]: ...
+
+    def string_var(self, name: str) -> Callable[[], StrVar]: ...
+
+    def call_fn(self, letter: str, arg: Decimal) -> Decimal: ...
+
+    def next_data(self, is_text: bool) -> Any: ...
+
+    def print_list(self, items) -> None: ...
+
+    def disp_list(self, items) -> None: ...
+
+    def write(self, select: Decimal, spec, values: list) -> None: ...
+
+    def input(self, targets) -> None: ...
+
+    def plotter_call(self, keyword: str, args: list[Decimal]) -> None: ...
+
+    def label(self, params: list[Decimal], spec, items) -> None: ...
