@@ -2,6 +2,7 @@
 
 Sub-commands::
 
+    hp9830 [console [PROG.bas] [--tape FILE]]   a live 9830A in the terminal (the default)
     hp9830 run PROG.bas [--inputs FILE] [--outdir DIR] [--auto-cont] [--max-steps N] [--timeout S]
     hp9830 list PROG.bas
     hp9830 basmat FILE [--json] [--data]
@@ -19,6 +20,7 @@ import sys
 
 #: sub-command -> module whose ``main(argv) -> int`` runs it
 SUBCOMMANDS: dict[str, str] = {
+    "console": "hp9830.console.cli",
     "run": "hp9830.runner",
     "list": "hp9830.runner",
     "basmat": "hp9830.ports.basmat",
@@ -31,6 +33,8 @@ SUBCOMMANDS: dict[str, str] = {
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
+    if not argv and sys.stdin.isatty() and sys.stdout.isatty():
+        argv = ["console"]
     if not argv or argv[0] in ("-h", "--help"):
         print(__doc__.strip())
         return 0 if argv else 2

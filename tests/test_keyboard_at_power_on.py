@@ -37,9 +37,12 @@ def test_refused_line_shows_its_error_and_is_not_stored() -> None:
 
 
 def test_stop_after_a_statement_count_halts_there_and_cont_goes_on() -> None:
-    # statements 10,20,25,30,20,25,30 are seven: X is 2 when STOP halts before line 20
-    result = attend(COUNTER + "@STOP 7\n@TYPE PRINT X\n@CONT\n")
-    assert result.printer == " 1\n 2\n 2\n 3\n 4\n 5\n"
+    # the STOP key is looked at every 256 statements; line 10, then three per X: at the
+    # look after 255 statements (X=85 printed, line 30 next) STOP halts the loop
+    script = COUNTER.replace("X<5", "X<300") + "@STOP 200\n@TYPE PRINT X\n@CONT\n"
+    result = attend(script)
+    numbers = [int(n) for n in result.printer.split()]
+    assert numbers == list(range(1, 86)) + [85] + list(range(86, 301))
 
 
 def test_step_carries_out_one_line_at_a_time() -> None:

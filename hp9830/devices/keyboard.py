@@ -9,14 +9,14 @@ One action per line, used each time the machine waits for the operator:
 * ``@KEY k1 k2 ...`` presses single keys: EXECUTE, STOP, CONT, LEFT, RIGHT, UP, DOWN, SPACE;
 * ``@PAPER`` is the operator putting a new sheet on the plotter;
 * ``@STOP n`` presses STOP while the program runs, once the machine has carried out n
-  statements since it was switched on (how a recorded session keeps the moment);
+  statements since it was switched on (the machine looks at the STOP key every 256
+  statements, so a recorded session gives the n of the moment it stopped);
 * ``@NOW action`` is the same action (the oracle's mark for a key pressed while busy).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
 KEYS = {"EXECUTE", "STOP", "CONT", "LEFT", "RIGHT", "UP", "DOWN", "SPACE", "CLEAR", "RUN",
         "END", "STEP"}
@@ -91,10 +91,6 @@ def script_line(action: Action) -> str:
 class Keyboard:
     """Hands out the script's actions one at a time."""
 
-    #: a live keyboard's STOP key, asked now and then while a program runs with the
-    #: number of statements carried out so far (None: nobody can press it)
-    stop_pressed: Callable[[int], bool] | None = None
-
     def __init__(self, actions: list[Action] | None = None) -> None:
         self._actions = list(actions or [])
         self._next = 0
@@ -124,8 +120,13 @@ class Keyboard:
         self._next += 1
         return action
 
-    def stop_point(self) -> int | None:
-        """When the next action is ``@STOP n``: n, the statement count it stops at."""
-        if self._next < len(self._actions) and self._actions[self._next].kind == "stop":
-            return int(self._actions[self._next].text)
-        return None
+    def stop_pressed(self, statements: int) -> bool:
+        """Asked every 256 statements while a program runs, with the number carried out
+        since power-on: True (and the action is used) when the next action is ``@STOP n``
+        and n statements have been carried out."""
+        if self._next < len(self._actions):
+            action = self._actions[self._next]
+            if action.kind == "stop" and statements >= int(action.text):
+                self._next += 1
+                return True
+        return False

@@ -79,7 +79,10 @@ class OperatorPanel:
         return self.restart_position()
 
     def restart_position(self) -> int:
-        """CONT after END, a program end or a fatal error starts again at the first line."""
+        """CONT after END, a program end or a fatal error starts again at the first line
+        (of the program as it stands: one typed since the last RUN is compiled first)."""
+        if self.lines != self.program.ordered():
+            self.load()
         self.reset_run_state()
         return 0
 

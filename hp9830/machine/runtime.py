@@ -153,25 +153,21 @@ class Machine(OperatorPanel, DeviceStatements):
         count = len(ops)
         deadline = time.monotonic() + self.timeout if self.timeout else None
         steps = self.steps
-        stop_at = self.keyboard.stop_point()       # a STOP the script presses while running
-        limit = self.max_steps if stop_at is None else min(self.max_steps, stop_at)
+        limit = self.max_steps
         single, self.single_step = self.single_step, False      # the STEP key: one line
         if single:
             limit = min(limit, steps + 1)
-        stop_pressed = self.keyboard.stop_pressed   # the live STOP key, when there is one
+        stop_pressed = self.keyboard.stop_pressed   # asked every 256 statements
         try:
             while pc < count:
                 steps += 1
                 if steps > limit:
                     steps -= 1
-                    if stop_at is not None and steps >= stop_at:
-                        self.keyboard.next("running")
-                        return Halt("stop", pc, lines[pc].number)
                     if single:
                         return Halt("stop", pc, lines[pc].number)
                     raise RunLimit(f"step limit of {self.max_steps} statements reached in line {lines[pc].number}")
                 if not steps & 0xFF:
-                    if stop_pressed is not None and stop_pressed(steps - 1):
+                    if stop_pressed(steps - 1):
                         steps -= 1
                         return Halt("stop", pc, lines[pc].number)
                     if deadline is not None and time.monotonic() > deadline:

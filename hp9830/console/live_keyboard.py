@@ -1,0 +1,79 @@
+"""The keyboard of a live session: a person's keys, handed to the machine as it asks.
+
+The machine thread calls ``next(waiting)`` as it does on a scripted keyboard and blocks
+until the terminal presses something.  Every action handed out is recorded in the
+keyboard-script language, so the session replays with ``hp9830 run --at-keyboard``;
+STOP while a program runs is recorded with the statement count it took effect at
+(``@STOP n``), which is what makes the replay stop at the same place.
+"""
+from __future__ import annotations
+
+import queue
+import threading
+
+from ..devices.keyboard import Action, Keyboard, script_line
+
+STOP = Action("keys", keys=("STOP",))
+
+
+class LiveKeyboard(Keyboard):
+    """Actions pressed by the terminal; what the machine waits for is ``waiting``."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._queue: queue.Queue[Action | None] = queue.Queue()
+        self._lock = threading.Lock()
+        self._stop = False
+        self._closed = False
+        #: "halt", "input", "letter" while the machine waits for the keyboard, else None
+        self.waiting: str | None = None
+        #: the session so far, one keyboard-script line per action
+        self.recorded: list[str] = []
+
+    # -- the machine's side ------------------------------------------------------------
+    def next(self, waiting: str = "halt") -> Action | None:
+        with self._lock:
+            if self._closed:
+                return None
+            if self._stop:
+                self._stop = False
+                if waiting != "halt":      # STOP pressed while running reaches INPUT/LETTER
+                    self.recorded.append(script_line(STOP))
+                    return STOP
+            self.waiting = waiting
+        action = self._queue.get()
+        with self._lock:
+            self.waiting = None
+            if action is None:
+                self._closed = True
+                return None
+            self.recorded.append(script_line(action))
+        return action
+
+    def stop_pressed(self, statements: int) -> bool:
+        with self._lock:
+            if not self._stop:
+                return False
+            self._stop = False
+            self.recorded.append(f"@STOP {statements}")
+            return True
+
+    # -- the terminal's side ---------------------------------------------------------------
+    def press(self, action: Action) -> None:
+        """Hand an action to the machine (it is used when the machine next waits)."""
+        self._queue.put(action)
+
+    def press_stop(self) -> None:
+        """The STOP key: halts a running program, ends INPUT or LETTER mode."""
+        with self._lock:
+            if self.waiting in ("input", "letter"):
+                self._queue.put(STOP)
+            elif self.waiting is None:
+                self._stop = True
+
+    def close(self) -> None:
+        """Switch off: the machine's next wait ends its attendance."""
+        self._queue.put(None)
+
+    def script(self) -> str:
+        return "".join(line + "\n" for line in self.recorded)

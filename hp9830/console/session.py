@@ -1,0 +1,140 @@
+"""A live 9830A: the same ``Machine`` as a batch run, attended by a person.
+
+``Session`` switches the machine on in a worker thread and hands it the person's keys
+through a ``LiveKeyboard``.  Nothing here interprets BASIC: lines, commands, INPUT
+answers and keys all go to the machine as keyboard actions, as a keyboard script's
+would.  The terminal reads the devices (display, printer, plotter) as they change.
+"""
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+
+from ..devices.keyboard import Action
+from ..language.listing import list_line
+from ..language.parser import parse_program
+from ..machine.errors import BasicError
+from ..machine.runtime import Halt, Machine
+from ..outfiles import write_atomic
+from .live_keyboard import LiveKeyboard
+
+#: a person presses STOP; the machine has no statement limit of its own
+NO_LIMIT = 10 ** 15
+
+
+def is_program_line(text: str) -> bool:
+    """Whether the line is a numbered program line (digits, then a statement keyword or
+    a variable), which the terminal's Enter stores with END OF LINE; anything else,
+    ``2+3*4`` included, is EXECUTEd."""
+    body = text.lstrip(" ")
+    i = 0
+    while i < len(body) and (body[i].isdigit() or body[i] == " "):
+        i += 1
+    return i > 0 and any(ch.isdigit() for ch in body[:i]) and i < len(body) and body[i].isalpha()
+
+
+class Session:
+    """The machine, switched on, with its keyboard in the terminal's hands."""
+
+    def __init__(self, source: str = "") -> None:
+        self.source = source
+        self.keyboard = LiveKeyboard()
+        self.machine = Machine(parse_program(source), self.keyboard, max_steps=NO_LIMIT)
+        self.trouble: str | None = None        # an internal error, said in the status line
+        self._thread = threading.Thread(target=self._attend, name="hp9830A", daemon=True)
+
+    # -- power ---------------------------------------------------------------------------
+    def start(self) -> None:
+        self._thread.start()
+
+    def switch_off(self, wait: float = 2.0) -> None:
+        self.keyboard.close()
+        self._thread.join(wait)
+
+    def _attend(self) -> None:
+        halt: Halt | None = None
+        while True:
+            try:
+                self.machine.attend(halt)
+                return
+            except RecursionError:         # expressions nested beyond the machine's memory
+                self.machine.display.show(BasicError(2).message())
+                halt = Halt("error", 0)
+            except Exception as err:       # a defect of the emulator: say so, keep the machine on
+                self.trouble = f"internal error ({type(err).__name__}: {err})"
+                halt = Halt("error", 0)
+
+    # -- keys ------------------------------------------------------------------------------
+    @property
+    def waiting(self) -> str | None:
+        """What the machine waits for ("halt", "input", "letter"), or None while busy."""
+        return self.keyboard.waiting
+
+    def enter(self, text: str) -> None:
+        """Enter at the terminal: an INPUT answer while INPUT waits; otherwise END OF LINE
+        for a numbered program line, EXECUTE for anything else."""
+        if self.waiting == "input":
+            self.keyboard.press(Action("value", text))
+        elif self.waiting == "letter":
+            self.keyboard.press(Action("value", text))
+        elif is_program_line(text):
+            self.end_of_line(text)
+        else:
+            self.execute(text)
+
+    def execute(self, text: str) -> None:
+        self.keyboard.press(Action("type", text))
+
+    def end_of_line(self, text: str) -> None:
+        self.keyboard.press(Action("line", text))
+
+    def key(self, *keys: str) -> None:
+        """Single keys: RUN, CONT, STEP, and in LETTER mode EXECUTE, SPACE and the arrows."""
+        self.keyboard.press(Action("keys", keys=tuple(keys)))
+
+    def chars(self, text: str) -> None:
+        """Keys pressed without EXECUTE (LETTER mode draws each one)."""
+        self.keyboard.press(Action("chars", text))
+
+    def stop(self) -> None:
+        self.keyboard.press_stop()
+
+    def new_paper(self) -> None:
+        self.keyboard.press(Action("paper"))
+
+    def fetch(self, number: int) -> str | None:
+        """FETCH n: the stored line n as LIST shows it, to edit and enter again."""
+        line = self.machine.program.lines.get(number)
+        return list_line(line).strip() if line is not None else None
+
+    # -- what the devices hold ----------------------------------------------------------------
+    @property
+    def display(self) -> str:
+        return self.machine.display.text
+
+    @property
+    def printer_lines(self) -> list[str]:
+        return self.machine.printer.lines
+
+    def plot_moves(self) -> list[list[int]]:
+        """The pen moves of the sheet on the plotter now."""
+        plotter = self.machine.plotter
+        return list(plotter.sheets[-1]) if plotter is not None else []
+
+    # -- files ------------------------------------------------------------------------------
+    def record(self, stem: Path) -> tuple[Path, Path]:
+        """The session as STEM.bas (the program at power-on) and STEM.inputs (every key
+        since): ``hp9830 run STEM.bas --inputs STEM.inputs --at-keyboard`` replays it."""
+        stem = Path(stem)
+        bas, inputs = stem.with_suffix(".bas"), stem.with_suffix(".inputs")
+        write_atomic(bas, self.source)
+        write_atomic(inputs, self.keyboard.script())
+        return bas, inputs
+
+    def save_outputs(self, outdir: Path) -> None:
+        """printer.txt, display.txt and the plotter's files, as ``hp9830 run`` writes them."""
+        outdir = Path(outdir)
+        write_atomic(outdir / "printer.txt", self.machine.printer.text())
+        write_atomic(outdir / "display.txt", "".join(s + "\n" for s in self.machine.display.states))
+        if self.machine.plotter is not None:
+            self.machine.plotter.write(outdir)
