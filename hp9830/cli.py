@@ -10,6 +10,7 @@ Sub-commands::
     hp9830 csmp DECK [options]
     hp9830 compare RUN_DIR --scan FIGURE.png [--corners X0,Y0,X1,Y1]
     hp9830 archive
+    hp9830 tape list|extract|add|new TAPE ...
 
 Each sub-command has its own ``--help``.
 """
@@ -28,6 +29,7 @@ SUBCOMMANDS: dict[str, str] = {
     "csmp": "hp9830.csmp.cli",
     "compare": "hp9830.devices.compare",
     "archive": "hp9830.archive",
+    "tape": "hp9830.tapes",
 }
 
 

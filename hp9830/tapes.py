@@ -1,0 +1,149 @@
+"""`hp9830 tape`: cassette images (GO9800 ``.tape``) for people who hold them.
+
+    hp9830 tape list FILE                 the table TLIST prints, from the start of the tape
+    hp9830 tape extract FILE N            file N as LOAD N + LIST prints it (data files:
+                                          their values, one a line, as PRINT shows them)
+    hp9830 tape add FILE PROGRAM.bas N    the program stored as file N, as STORE N would
+    hp9830 tape new FILE [--mark N,SIZE]  a blank cassette (optionally marked: MARK N,SIZE)
+
+A damaged image (truncated, a wrong checksum, not a tape) is reported and left as it
+was.  Exit codes: 0 done, 1 a cassette error (the firmware's ERROR number is given),
+2 usage or file problems.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .devices import cassette
+from .devices.cassette import CassetteDrive, CassetteError, TapeError, TapeImage
+from .machine import program_words as pw
+from .machine.formatting import format_number
+
+
+def tlist_text(image: TapeImage) -> str:
+    """TLIST from the start of the tape: a blank line, then a row per file."""
+    drive = CassetteDrive(image)
+    return "".join(row + "\n" for row in [""] + drive.tlist())
+
+
+def program_listing(words: list[int]) -> list[str]:
+    """The lines of a stored program as LIST prints them."""
+    from .language.listing import list_line
+    from .language.parser import parse_program
+    out = []
+    for line in pw.split_lines(words):
+        text = pw.decode_line(line)
+        program = parse_program(text)
+        stored = program.lines.get(line.number)
+        out.append(list_line(stored) if stored is not None else text)
+    return out
+
+
+def data_values(words: list[int]) -> list[str]:
+    return [format_number(pw.words_number(words[i:i + 4])) for i in range(0, len(words) - 3, 4)]
+
+
+def extract_text(image: TapeImage, number: int) -> str:
+    drive = CassetteDrive(image)
+    f = drive.find(number)
+    kind = f.header.type
+    if kind == cassette.PROGRAM_FILE:
+        return "".join(line + "\n" for line in ["", *program_listing(f.words), ""])
+    if kind == cassette.DATA_FILE:
+        return "".join(v + "\n" for v in data_values(f.words))
+    raise CassetteError(62, f"file {number} is a {cassette.TYPE_NAMES.get(kind, 'unknown')} file: "
+                            "it holds no program or data to show")
+
+
+def store_program(image: TapeImage, number: int, source: str) -> list[str]:
+    """STORE N of a program text; returns the entry errors (lines not stored)."""
+    from .language.parser import parse_program
+    from .runner import entry_error_text
+    program = parse_program(source)
+    words = program_file_words(program)
+    lines = program.ordered()
+    drive = CassetteDrive(image)
+    drive.write(number, cassette.PROGRAM_FILE, words, lines[0].number if lines else 0,
+                lines[-1].number if lines else 0)
+    return entry_error_text(program).splitlines()
+
+
+def program_file_words(program) -> list[int]:
+    """The words of a program held in the emulator (its lines as LIST shows them)."""
+    from .language.listing import list_line
+    pairs = []
+    for line in program.ordered():
+        text = list_line(line)
+        pairs.append((line.number, text.split(" ", 1)[1] if " " in text else ""))
+    return pw.encode_program(pairs)
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="hp9830 tape", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="action", required=True)
+    ls = sub.add_parser("list", help="TLIST the tape")
+    ls.add_argument("tape", type=Path)
+    ex = sub.add_parser("extract", help="show file N")
+    ex.add_argument("tape", type=Path)
+    ex.add_argument("number", type=int)
+    add = sub.add_parser("add", help="store a program as file N")
+    add.add_argument("tape", type=Path)
+    add.add_argument("program", type=Path)
+    add.add_argument("number", type=int)
+    new = sub.add_parser("new", help="make a blank tape")
+    new.add_argument("tape", type=Path)
+    new.add_argument("--mark", metavar="N,SIZE", help="mark N files of SIZE words (as MARK N,SIZE)")
+    return p
+
+
+def main(argv: list[str]) -> int:
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit as exit_:
+        return 0 if exit_.code == 0 else 2
+    try:
+        if args.action == "new":
+            if args.tape.exists():
+                print(f"hp9830 tape: {args.tape} exists; not overwritten", file=sys.stderr)
+                return 2
+            image = TapeImage()
+            if args.mark:
+                count, size = (int(x) for x in args.mark.split(","))
+                CassetteDrive(image).mark(count, size)
+            image.write(args.tape)
+            return 0
+        image = TapeImage.read(args.tape)
+        if args.action == "list":
+            sys.stdout.write(tlist_text(image))
+        elif args.action == "extract":
+            sys.stdout.write(extract_text(image, args.number))
+        elif args.action == "add":
+            try:
+                source = args.program.read_bytes().decode("utf-8", errors="replace")
+            except OSError as err:
+                print(f"hp9830 tape: cannot read {args.program}: {err.strerror}", file=sys.stderr)
+                return 2
+            refused = store_program(image, args.number, source)
+            image.write(args.tape)
+            for line in refused:
+                print(line, file=sys.stderr)
+            return 1 if refused else 0
+        return 0
+    except TapeError as err:
+        print(f"hp9830 tape: {err}", file=sys.stderr)
+        return 2
+    except CassetteError as err:
+        print(f"hp9830 tape: ERROR {err.code}: {err.why}", file=sys.stderr)
+        return 1
+    except pw.ProgramWordsError as err:
+        print(f"hp9830 tape: {err}", file=sys.stderr)
+        return 1
+    except ValueError as err:
+        print(f"hp9830 tape: {err}", file=sys.stderr)
+        return 2
+    except OSError as err:
+        print(f"hp9830 tape: {err}", file=sys.stderr)
+        return 2
