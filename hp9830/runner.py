@@ -71,11 +71,14 @@ def run(source: str, inputs: Iterable[str] | str | None = None, *, auto_cont: bo
 
 def run_program(source: str, keyboard: Keyboard, *, auto_cont: bool = False,
                 max_steps: int = 10_000_000, timeout: float | None = None,
-                at_keyboard: bool = False) -> Result:
+                at_keyboard: bool = False, tape=None) -> Result:
     """Type the program in and press RUN (or, ``at_keyboard``, leave every key, RUN
-    included, to the keyboard script, as a recorded console session does)."""
+    included, to the keyboard script, as a recorded console session does).  ``tape``:
+    a ``CassetteDrive`` in the machine (its image changes if the run writes it)."""
+    from .roms import cassette as _cassette_statements  # noqa: F401  (registers them)
     program = parse_program(source)
     machine = Machine(program, keyboard, max_steps=max_steps, timeout=timeout, auto_cont=auto_cont)
+    machine.cassette = tape
     result = Result()
     try:
         halt = machine.attend() if at_keyboard else machine.run()
@@ -151,6 +154,7 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--outdir", type=Path, help="output folder (default outputs/<program>/)")
     r.add_argument("--auto-cont", action="store_true", help="press CONT at every STOP")
     r.add_argument("--max-steps", type=_positive_int, default=10_000_000, help="stop after N statements (default 10 million)")
+    r.add_argument("--tape", type=Path, help="cassette image (GO9800 .tape) in the drive; written back if the run changes it")
     r.add_argument("--timeout", type=_positive_seconds, default=None, help="stop after S seconds")
     r.add_argument("--at-keyboard", action="store_true",
                    help="do not press RUN: the script does everything (a recorded console session)")
@@ -179,13 +183,27 @@ def main(argv: list[str]) -> int:
     except ScriptError as err:
         print(f"hp9830: {err}", file=sys.stderr)
         return 2
+    drive = None
+    if args.tape is not None:
+        from .devices.cassette import CassetteDrive, TapeError, TapeImage
+        try:
+            drive = CassetteDrive(TapeImage.read(args.tape))
+        except TapeError as err:
+            print(f"hp9830: {err}", file=sys.stderr)
+            return 2
     try:
         result = run_program(source, keyboard, auto_cont=args.auto_cont, max_steps=args.max_steps,
-                             timeout=args.timeout, at_keyboard=args.at_keyboard)
+                             timeout=args.timeout, at_keyboard=args.at_keyboard, tape=drive)
     except Exception as err:  # a defect of the emulator, never the program's fault
         print(f"hp9830: internal error ({type(err).__name__}: {err}); please report it with the program",
               file=sys.stderr)
         return 3
+    if drive is not None and drive.changed:
+        try:
+            drive.image.write(args.tape)
+        except OSError as err:
+            print(f"hp9830: cannot write the tape {args.tape}: {err.strerror}", file=sys.stderr)
+            return 2
     outdir = args.outdir or Path("outputs") / args.program.stem
     try:
         write_outputs(result, outdir)

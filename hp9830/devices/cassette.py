@@ -33,7 +33,7 @@ from pathlib import Path
 
 CONTROL = 0x100
 FILE_MARK = 0x13C
-LEADER_CELLS = 512
+LEADER_CELLS = 515
 FILE_OVERHEAD_CELLS = 108
 HEADER_WORDS = 12
 #: an unused cassette as GO9800 supplies it: a short leader and one file mark

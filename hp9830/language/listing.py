@@ -8,6 +8,7 @@ parenthesised subscripts as brackets; ``NOT`` with a blank before it.
 from __future__ import annotations
 
 from . import ast
+from .cassette_syntax import CassetteStatement
 
 
 def list_line(line: ast.Line) -> str:
@@ -72,6 +73,8 @@ def _refs(refs) -> str:
 
 
 def statement(st) -> str:
+    if isinstance(st, CassetteStatement):
+        return st.listed(expr)
     if isinstance(st, ast.Let):
         targets = "=".join(expr(t) for t in st.targets)
         return ("LET " if st.keyword else "") + f"{targets}={expr(st.value)}"

@@ -17,6 +17,7 @@ from ..machine import numbers
 from ..machine.errors import BasicError
 from ..machine.memory import EMPTY_FREE_WORDS, NUMBER_WORDS
 from . import ast
+from .cassette_syntax import is_cassette_statement, parse_cassette
 from .entry import MAX_LINE, split_line
 from .format_spec import parse_format
 from .syntax_errors import diagnose
@@ -82,6 +83,8 @@ def parse_statement(text: str) -> ast.Statement:
         return ast.Rem(text[3:])
     if text.count('"') % 2:
         raise BasicError(20)
+    if is_cassette_statement(text):
+        return parse_cassette(text, _operand)
     outside = "".join(text.split('"')[0::2])          # the text outside quotes
     if not outside.isascii() and any(not ch.isascii() and ch != "\u2191" for ch in outside):
         raise BasicError(6 if "=" in text else 5)
@@ -94,6 +97,16 @@ def parse_statement(text: str) -> ast.Statement:
         raise err.orig_exc
     except UnexpectedInput as err:
         raise BasicError(diagnose(text, err, _parses)) from None
+
+
+def _operand(text: str):
+    """One numeric operand of a cassette statement (its entry errors are the expression's)."""
+    if not text:
+        raise BasicError(6)
+    statement = parse_statement("X=" + text)
+    if not isinstance(statement, ast.Let) or len(statement.targets) != 1:
+        raise BasicError(6)
+    return statement.value
 
 
 def _parses(text: str) -> bool:

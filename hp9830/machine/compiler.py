@@ -28,6 +28,11 @@ class Stop(Exception):
         self.end = end
 
 
+#: statements of the plug-in ROMs: AST type -> compile(compiler, index, statement) -> Op;
+#: each module of ``hp9830.roms`` adds its own when it is imported
+ROM_STATEMENTS: dict[type, Callable] = {}
+
+
 class Compiler:
     def __init__(self, machine: MachineState) -> None:
         self.m = machine
@@ -47,6 +52,9 @@ class Compiler:
         return lambda: pos
 
     def statement(self, index: int, st) -> Op:
+        rom = ROM_STATEMENTS.get(type(st))
+        if rom is not None:
+            return rom(self, index, st)
         method = getattr(self, "_" + type(st).__name__.lower())
         return method(index, st)
 

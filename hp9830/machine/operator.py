@@ -12,7 +12,7 @@ from ..language import ast
 from ..language.entry import squeeze
 from ..language.listing import list_line
 from ..language.parser import enter_line, parse_statement
-from .compiler import Compiler
+from .compiler import ROM_STATEMENTS, Compiler
 from .memory import free_words_after_run
 from .errors import BasicError
 from .numbers import RND_SEED
@@ -123,7 +123,7 @@ class OperatorPanel:
             except BasicError:
                 self.display.show(BasicError(err.code).message())
                 return
-        if not isinstance(st, KEYBOARD_STATEMENTS):
+        if not isinstance(st, KEYBOARD_STATEMENTS) and type(st) not in ROM_STATEMENTS:
             self.display.show(BasicError(3).message())
             return
         try:

@@ -35,7 +35,7 @@ import re
 from dataclasses import dataclass
 
 # -- ROMs named in the first word of a line -------------------------------------------------
-MAINFRAME, STRING_ROM, CASSETTE, IO_ROM, USER_FN = 5, 2, 6, 11, 0
+MAINFRAME, STRING_ROM, MATRIX_ROM, PLOTTER_ROM, CASSETTE, IO_ROM, USER_FN = 5, 2, 3, 4, 6, 11, 0
 
 #: (ROM, statement code) -> keyword
 STATEMENTS: dict[tuple[int, int], str] = {
@@ -53,6 +53,13 @@ STATEMENTS: dict[tuple[int, int], str] = {
     (CASSETTE, 0x08): "MERGE", (CASSETTE, 0x0C): "LOAD", (CASSETTE, 0x10): "MARK",
     (CASSETTE, 0x14): "REWIND", (CASSETTE, 0x18): "TLIST", (CASSETTE, 0x1C): "FIND",
     (CASSETTE, 0x20): "STORE", (CASSETTE, 0x24): "LINK",
+    (MAINFRAME, 0x3C): "DATA", (STRING_ROM, 0x14): "DISP",
+    (MATRIX_ROM, 0x08): "MAT", (MATRIX_ROM, 0x0C): "REDIM", (MATRIX_ROM, 0x10): "MAT PRINT",
+    (MATRIX_ROM, 0x14): "MAT READ",
+    (PLOTTER_ROM, 0x08): "IPLOT", (PLOTTER_ROM, 0x0C): "LABEL", (PLOTTER_ROM, 0x10): "PEN",
+    (PLOTTER_ROM, 0x14): "OFFSET", (PLOTTER_ROM, 0x18): "PLOT", (PLOTTER_ROM, 0x1C): "XAXIS",
+    (PLOTTER_ROM, 0x20): "YAXIS", (PLOTTER_ROM, 0x24): "SCALE", (PLOTTER_ROM, 0x28): "CPLOT",
+    (PLOTTER_ROM, 0x2C): "LETTER",
     (IO_ROM, 0x0C): "ENTER",
 }
 STATEMENT_CODES: dict[tuple[str, int], int] = {(k, rom): code for (rom, code), k in STATEMENTS.items()}
@@ -78,10 +85,12 @@ BINARY = {"+": PLUS, "-": MINUS, "*": TIMES, "/": DIVIDE, "^": POWER, ">": GREAT
 #: secondary words stored as KEYWORD operator words: text -> operand
 KEYWORD_OPERANDS = {"DATA": 0x220, "KEY": 0x200, "BIN": 0x280}
 #: relations between strings (String ROM), stored as KEYWORD words
-STRING_RELATIONS = {"=": 0x0A0, "#": 0x080}
+STRING_RELATIONS = {"=": 0x0A0, "#": 0x080, ">=": 0x060, "<": 0x0C0}
+#: Matrix ROM words after MAT A= (stored as KEYWORD words)
+MATRIX_WORDS = {"TRN": 0x020, "INV": 0x040, "ZER": 0x060, "CON": 0x080, "IDN": 0x0A0}
 THEN_OPERAND, OF_OPERAND = 0x204, 0x224
 #: FORMAT specifications: letter number -> text (with F: followed by an integer, F10 .2)
-FORMAT_LETTERS = {3: "F", 4: "E", 7: "X", 9: "."}
+FORMAT_LETTERS = {3: "F", 4: "E", 7: "X", 8: "/", 9: "."}
 KEYWORD_TEXT: dict[int, str] = {
     **{n << 5: t for n, t in FORMAT_LETTERS.items()},
     **{v: f" {k} " for k, v in KEYWORD_OPERANDS.items()},
@@ -96,6 +105,7 @@ FUNCTIONS: dict[str, tuple[int, int]] = {
     "ATN": (0x17F, MAINFRAME), "LGT": (0x19F, MAINFRAME), "RND": (0x1BF, MAINFRAME),
     "PI": (0x33F, MAINFRAME), "TAB": (0x37F, MAINFRAME),
     "LEN": (0x31F, STRING_ROM), "POS": (0x33F, STRING_ROM), "VAL": (0x35F, STRING_ROM),
+    "DET": (0x3BF, MATRIX_ROM),
 }
 FUNCTION_NAMES = {v: k for k, v in FUNCTIONS.items()}
 
@@ -252,15 +262,16 @@ def decode_line(line: StoredLine) -> str:
         first = rest[0] & 0xFF
         text = (chr(first) if first else "") + chars(rest[1:], 2 * len(rest[1:])).rstrip("\0")
         return f"{line.number} {keyword}{text}"
-    body = decode_expression(rest, line.number)
+    body = decode_expression(rest, line.number, rom)
     head = keyword
     if keyword and body and not body.startswith(" "):
         head += " "
     return f"{line.number} {head}{body}".rstrip() if not body else f"{line.number} {head}{body}"
 
 
-def decode_expression(words: list[int], number: int) -> str:
+def decode_expression(words: list[int], number: int, rom: int = MAINFRAME) -> str:
     out: list[str] = []
+    keyword_text = ({v: k for k, v in MATRIX_WORDS.items()} if rom == MATRIX_ROM else KEYWORD_TEXT)
     i = 0
     first = True
     while i < len(words):
@@ -280,7 +291,7 @@ def decode_expression(words: list[int], number: int) -> str:
                 out.append(FORMAT_LETTERS[operand >> 5] + str(words[i]))
                 i += 1
                 continue
-            text = KEYWORD_TEXT.get(operand)
+            text = keyword_text.get(operand)
             if flag or text is None:
                 raise ProgramWordsError(f"line {number}: unknown keyword word {words[i - 1]:#06x}")
             out.append(text)
@@ -337,7 +348,10 @@ _TOKEN = re.compile(r'\s*(?:(?P<str>"[^"]*")|(?P<num>(?:\d+\.?\d*|\.\d+)(?:E[+-]
 _LINE_NUMBER_FIRST = {"GOTO", "GOSUB", "RESTORE"}
 _INTEGER_FIRST = {"FIXED", "FLOAT"}
 _CASSETTE_WORDS = {k for (rom, _), k in STATEMENTS.items() if rom == CASSETTE}
-_STRING_ROM_WORDS = {"PRINT", "IF", "INPUT", "READ", "", "DATA"}
+_STRING_ROM_WORDS = {"PRINT", "IF", "INPUT", "READ", "", "DATA", "DISP"}
+#: statements whose stored form is read (LOAD) but not yet written (STORE)
+_NOT_ENCODED = {"MAT", "MAT PRINT", "MAT READ", "REDIM"}
+_PLOTTER_WORDS = {k for (rom, _), k in STATEMENTS.items() if rom == PLOTTER_ROM}
 
 
 def _lex(text: str) -> list[tuple[str, str]]:
@@ -402,6 +416,8 @@ class _Encoder:
         self.after: str = ""                # the keyword or separator before the next number
 
     def flush(self) -> None:
+        if self.pending == NONE:
+            self.pending = None
         if self.pending is not None:
             self.words.append(word(self.pending))
             self.pending = None
@@ -463,6 +479,8 @@ class _Encoder:
             elif kind == "var":
                 if text.endswith("$"):
                     self.operand(variable_operand(text, "string"))
+                elif prev == ("op", "(") and i >= 2 and tokens[i - 2] == ("func", "DET"):
+                    self.operand(variable_operand(text, "whole"))
                 elif nxt == ("op", "["):
                     self.operand(variable_operand(text, "array2" if self._two_subscripts(i + 1) else "array1"))
                 elif self.keyword in ("STORE", "LOAD") and "DATA" in self._seen and self.operands >= 1:
@@ -514,6 +532,7 @@ class _Encoder:
                         and (prev and (prev[1].endswith("$") or prev[1] == "]")):
                     self.flush()
                     self.words.append(word(KEYWORD, STRING_RELATIONS[text]))
+                    self.pending = NONE
                 elif text == "=" and (self.keyword == "IF" or (string_statement and self.keyword == "")) \
                         and not self.stack:
                     self.hold(RELATION_EQUALS)
@@ -543,8 +562,14 @@ def _format_words(spec: str) -> list[int]:
     """FORMAT F10.2,3X,E12.4 -> words (count, letter with width, decimals)."""
     out: list[int] = []
     pending: int | None = MAINFRAME
-    for item in spec.replace(" ", "").split(","):
-        m = re.fullmatch(r"(\d*)([FEX])(\d*)(?:\.(\d+))?", item)
+    for item in _split_format(spec):
+        if item.startswith('"'):
+            if pending is not None:
+                out.append(word(pending))
+            out += string_words(item[1:-1])
+            pending = COMMA
+            continue
+        m = re.fullmatch(r"(\d*)([FEX/])(\d*)(?:\.(\d+))?", item)
         if not m:
             raise ProgramWordsError(f"FORMAT item {item!r} cannot be stored")
         count, letter, width, decimals = m.groups()
@@ -565,6 +590,19 @@ def _format_words(spec: str) -> list[int]:
     return out
 
 
+def _split_format(spec: str) -> list[str]:
+    items, quoted, cur = [], False, ""
+    for ch in spec.strip():
+        if ch == '"':
+            quoted = not quoted
+        if ch == "," and not quoted:
+            items.append(cur)
+            cur = ""
+        elif quoted or ch != " ":
+            cur += ch
+    return items + [cur]
+
+
 def statement_keyword(text: str) -> tuple[str, str]:
     """Listed statement -> (keyword, the rest); '' for an assignment without LET."""
     for k in _STATEMENT_WORDS:
@@ -583,9 +621,28 @@ def statement_rom(keyword: str, tokens: list[tuple[str, str]]) -> int:
             return STRING_ROM if tokens and tokens[0][1].endswith("$") else MAINFRAME
         if keyword == "DATA":
             return STRING_ROM if any(k == "str" for k, _ in tokens) else MAINFRAME
-        if any(k == "var" and t.endswith("$") for k, t in tokens):
+        if _string_variable_outside_functions(tokens):
             return STRING_ROM
+    if keyword in _PLOTTER_WORDS:
+        return PLOTTER_ROM
     return MAINFRAME
+
+
+def _string_variable_outside_functions(tokens: list[tuple[str, str]]) -> bool:
+    depth_in_function = []
+    depth = 0
+    for k, (kind, text) in enumerate(tokens):
+        if kind == "func" and text in ("LEN", "POS", "VAL"):
+            depth_in_function.append(depth + 1)
+        elif text == "(":
+            depth += 1
+        elif text == ")":
+            if depth_in_function and depth_in_function[-1] == depth:
+                depth_in_function.pop()
+            depth -= 1
+        elif kind == "var" and text.endswith("$") and not depth_in_function:
+            return True
+    return False
 
 
 def encode_line(number: int, statement: str) -> list[int]:
@@ -600,6 +657,8 @@ def encode_line(number: int, statement: str) -> list[int]:
         body += [(codes[k] << 8) | codes[k + 1] for k in range(0, len(codes), 2)]
     elif keyword == "FORMAT":
         body = _format_words(rest)
+    elif keyword in _NOT_ENCODED:
+        raise ProgramWordsError(f"line {number}: {keyword} statements cannot be stored yet")
     else:
         tokens = _lex(rest)
         rom = statement_rom(keyword, tokens)

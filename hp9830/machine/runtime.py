@@ -52,6 +52,8 @@ class Machine(OperatorPanel, DeviceStatements):
         self.disp_layout = PrintLayout(width=DISP_BUFFER, emit=self.display.show)
         self.disp_open = False
         self.plotter = plotter
+        #: the cassette drive (hp9830.devices.cassette.CassetteDrive); None: no cassette in it
+        self.cassette = None
         self.max_steps = max_steps
         self.timeout = timeout
         self.auto_cont = auto_cont

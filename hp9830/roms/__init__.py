@@ -1,0 +1,1 @@
+"""The plug-in ROMs' statements, each module registering itself with the compiler."""
