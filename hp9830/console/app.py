@@ -39,8 +39,9 @@ STYLE = Style.from_dict({
     "plot": "#5f87af",
 })
 
-HELP = ("Enter EXECUTE / END OF LINE · ↑↓ RECALL · Ctrl-C STOP · Alt-R RUN · Alt-C CONT · "
-        "Alt-S STEP · Ctrl-F FETCH · F1-F10 f0-f9 · Alt-P new paper · Ctrl-D switch off")
+HELP = ("Enter: END OF LINE for a numbered line, else EXECUTE (Alt-Enter, Ctrl-E force one) · "
+        "↑↓ RECALL · Ctrl-C STOP · Alt-R RUN · Alt-C CONT · Alt-S STEP · Alt-T TRACE · "
+        "Alt-N NORMAL · Ctrl-F FETCH · F1-F10 f0-f9 · Alt-P new paper · Ctrl-D switch off")
 LETTER_HELP = "LETTER mode: keys draw · arrows move the pen · Enter CR LF · Ctrl-C STOP ends it"
 
 #: the terminal's F1..F10 are the 9830A's f0..f9
@@ -78,7 +79,7 @@ class Console:
             Frame(self.paper, title="9866B printer"),
             Window(FormattedTextControl(self._plot_text), height=1),
             self.entry,
-            Window(FormattedTextControl(self._help_text), height=3, wrap_lines=True),
+            Window(FormattedTextControl(self._help_text), wrap_lines=True, dont_extend_height=True),
         ])
         return Layout(body, focused_element=self.entry)
 
@@ -158,6 +159,22 @@ class Console:
         def _step(event) -> None:
             self.session.key("STEP")
 
+        @kb.add("escape", "enter", filter=typing)
+        def _end_of_line(event) -> None:
+            self._press(self.session.end_of_line)
+
+        @kb.add("c-e", filter=typing)
+        def _execute(event) -> None:
+            self._press(self.session.execute)
+
+        @kb.add("escape", "t", filter=typing)
+        def _trace(event) -> None:
+            self.session.execute("TRACE")
+
+        @kb.add("escape", "n", filter=typing)
+        def _normal(event) -> None:
+            self.session.execute("NORMAL")
+
         @kb.add("escape", "p")
         def _paper(event) -> None:
             self.session.new_paper()
@@ -198,6 +215,14 @@ class Console:
             if event.data.isprintable():
                 self.session.chars(event.data)
         return kb
+
+    def _press(self, key) -> None:
+        """EXECUTE or END OF LINE for the line typed, whatever it looks like."""
+        text = self.buffer.text
+        self.buffer.append_to_history()
+        self.buffer.reset()
+        self.note = ""
+        key(text)
 
     def _accept(self, buffer: Buffer) -> bool:
         text = buffer.text

@@ -23,6 +23,7 @@ class LiveKeyboard(Keyboard):
         super().__init__()
         self._queue: queue.Queue[Action | None] = queue.Queue()
         self._lock = threading.Lock()
+        self._idle = threading.Condition(self._lock)
         self._stop = False
         self._closed = False
         #: "halt", "input", "letter" while the machine waits for the keyboard, else None
@@ -41,6 +42,8 @@ class LiveKeyboard(Keyboard):
                     self.recorded.append(script_line(STOP))
                     return STOP
             self.waiting = waiting
+            if self._queue.empty():
+                self._idle.notify_all()
         action = self._queue.get()
         with self._lock:
             self.waiting = None
@@ -70,6 +73,12 @@ class LiveKeyboard(Keyboard):
                 self._queue.put(STOP)
             elif self.waiting is None:
                 self._stop = True
+
+    def wait_idle(self, timeout: float) -> bool:
+        """Block until the machine waits with no key left to use (False on timeout)."""
+        with self._idle:
+            return self._idle.wait_for(lambda: self.waiting is not None and self._queue.empty(),
+                                       timeout)
 
     def close(self) -> None:
         """Switch off: the machine's next wait ends its attendance."""

@@ -14,7 +14,8 @@ from ..devices.keyboard import Action
 from ..language.listing import list_line
 from ..language.parser import parse_program
 from ..machine.errors import BasicError
-from ..machine.runtime import Halt, Machine
+from ..machine.runtime import Machine
+from ..machine.state import Halt
 from ..outfiles import write_atomic
 from .live_keyboard import LiveKeyboard
 
@@ -63,6 +64,10 @@ class Session:
             except Exception as err:       # a defect of the emulator: say so, keep the machine on
                 self.trouble = f"internal error ({type(err).__name__}: {err})"
                 halt = Halt("error", 0)
+
+    def wait_idle(self, timeout: float = 10.0) -> bool:
+        """Wait until the machine has used every key pressed and waits for more."""
+        return self.keyboard.wait_idle(timeout)
 
     # -- keys ------------------------------------------------------------------------------
     @property

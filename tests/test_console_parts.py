@@ -1,0 +1,113 @@
+"""The console's parts without a terminal: the live session API, the display line,
+the paper, the function keys, the inline image sequences."""
+from __future__ import annotations
+
+import base64
+import time
+from pathlib import Path
+
+import pytest
+
+from hp9830.console.function_keys import FunctionKeys
+from hp9830.console.plot_view import PlotView, image_protocol, inline_image
+from hp9830.console.screen import display_line, paper_tail
+from hp9830.console.session import Session, is_program_line
+from hp9830.devices.keyboard import Keyboard
+from hp9830.runner import run_program
+
+
+@pytest.fixture
+def session():
+    s = Session()
+    s.start()
+    yield s
+    s.switch_off()
+
+
+def test_session_stores_lines_runs_and_answers_input(session: Session) -> None:
+    for line in ["10 INPUT A,B", "20 PRINT A+B", "30 END", "RUN"]:
+        session.enter(line)
+    assert session.wait_idle()
+    assert session.waiting == "input" and session.display == "?"
+    session.enter("3,4")
+    assert session.wait_idle()
+    assert session.printer_lines == [" 7"] and session.waiting == "halt"
+
+
+def test_session_stop_halts_a_loop_and_the_record_replays(session: Session, tmp_path: Path) -> None:
+    for line in ["5 X=0", "10 X=X+1", "20 GOTO 10", "RUN"]:
+        session.enter(line)
+    deadline = time.monotonic() + 30
+    while session.display != "RUN" or session.waiting is not None:    # busy in the loop
+        assert time.monotonic() < deadline, "the loop never ran"
+        time.sleep(0.05)
+    session.stop()
+    assert session.wait_idle()
+    session.enter("PRINT X")
+    assert session.wait_idle()
+    stopped_at = int(session.printer_lines[-1])
+    assert stopped_at > 0
+    bas, inputs = session.record(tmp_path / "loop")
+    replay = run_program(bas.read_text(), Keyboard.from_file(inputs), at_keyboard=True)
+    assert replay.printer == f" {stopped_at}\n"
+
+
+def test_fetch_gives_the_stored_line_as_listed(session: Session) -> None:
+    session.enter("20 IF X<1E9 THEN 10")
+    assert session.wait_idle()
+    assert session.fetch(20) == "20 IF X<1E+09 THEN 10"
+    assert session.fetch(30) is None
+
+
+@pytest.mark.parametrize("text,stored", [("10 PRINT X", True), ("10PRINT X", True), ("2+3*4", False),
+                                         ("20", False), ("PRINT 5", False), (" 5 X=1", True)])
+def test_enter_stores_numbered_lines_and_executes_the_rest(text: str, stored: bool) -> None:
+    assert is_program_line(text) is stored
+
+
+def test_display_line_is_32_cells_with_the_cursor_after_the_typed_keys() -> None:
+    assert display_line("ERROR 6 IN LINE 10") == "ERROR 6 IN LINE 10".ljust(32)
+    assert display_line("x" * 40) == "x" * 32
+    assert display_line("?", "21") == "21_".ljust(32)
+    long = "".join(chr(65 + i % 26) for i in range(40))
+    assert display_line("", long) == long[-31:] + "_"
+
+
+def test_paper_comes_out_at_the_bottom() -> None:
+    assert paper_tail(["a", "b"], 4, 10) == ["", "", "a", "b"]
+    assert paper_tail([str(n) for n in range(10)], 3, 10) == ["7", "8", "9"]
+    assert paper_tail(["x" * 80], 1, 72) == ["x" * 72]
+
+
+def test_function_keys_type_their_definitions() -> None:
+    keys = FunctionKeys()
+    keys.define(3, "PRINT RES")
+    assert keys.text(3) == "PRINT RES" and keys.text(4) == ""
+    assert keys.labels() == "f3=PRINT RES"
+    keys.define(3, "")
+    assert keys.text(3) == ""
+    with pytest.raises(ValueError):
+        keys.define(10, "X")
+
+
+def test_inline_images_are_recognised_and_encoded() -> None:
+    assert image_protocol({"TERM": "xterm-kitty"}) == "kitty"
+    assert image_protocol({"TERM_PROGRAM": "iTerm.app"}) == "iterm"
+    assert image_protocol({"TERM": "xterm-256color"}) is None
+    png = b"\x89PNG" + bytes(5000)
+    iterm = inline_image(png, "iterm")
+    assert iterm.startswith("\033]1337;File=inline=1;") and iterm.endswith("\a")
+    assert base64.b64decode(iterm.split(":", 1)[1][:-1]) == png
+    kitty = inline_image(png, "kitty")
+    chunks = kitty.split("\033\\")[:-1]
+    assert chunks[0].startswith("\033_Ga=T,f=100,m=1;") and chunks[-1].startswith("\033_Gm=0;")
+    assert base64.b64decode("".join(c.split(";", 1)[1] for c in chunks)) == png
+
+
+def test_plot_view_redraws_only_when_the_sheet_changed(tmp_path: Path) -> None:
+    view = PlotView(tmp_path / "p.png")
+    assert not view.update([])
+    moves = [[0, 0, 0], [0, 0, 1], [9999, 9999, 1]]
+    assert view.update(moves) and (tmp_path / "p.png").read_bytes()[:4] == b"\x89PNG"
+    assert not view.update(list(moves))
+    assert view.update(moves + [[0, 9999, 1]])
