@@ -111,3 +111,27 @@ def test_plot_view_redraws_only_when_the_sheet_changed(tmp_path: Path) -> None:
     assert view.update(moves) and (tmp_path / "p.png").read_bytes()[:4] == b"\x89PNG"
     assert not view.update(list(moves))
     assert view.update(moves + [[0, 9999, 1]])
+
+
+def test_session_stores_a_program_on_its_tape_and_the_record_keeps_the_tape(tmp_path: Path) -> None:
+    from hp9830.devices.cassette import CassetteDrive, TapeImage
+    image = TapeImage()
+    CassetteDrive(image).mark(2, 100)
+    blank = image.to_bytes()
+    s = Session(tape=CassetteDrive(image))
+    s.start()
+    try:
+        for line in ["10 PRINT 6*7", "20 END", "STORE 1", "SCRATCH", "LOAD 1", "RUN"]:
+            s.enter(line)
+        assert s.wait_idle()
+        assert s.printer_lines == [" 42"]
+        assert s.machine.cassette.changed
+        files = s.record(tmp_path / "taped")
+    finally:
+        s.switch_off()
+    assert [f.suffix for f in files] == [".bas", ".inputs", ".tape"]
+    start = TapeImage.read(files[2])
+    assert start.to_bytes() == blank                   # the tape as it was at power-on
+    replay = run_program("", Keyboard.from_file(files[1]), at_keyboard=True,
+                         tape=CassetteDrive(start))
+    assert replay.printer == " 42\n"

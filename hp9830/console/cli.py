@@ -13,8 +13,9 @@ F1-F10 are the special function keys f0-f9; Ctrl-D switches off.
 The plot is kept up to date as a PNG (--plot FILE, else a file in a temporary folder).
 On switching off: --printer FILE gets the printer's text, --outdir DIR the files
 ``hp9830 run`` writes (printer.txt, display.txt, plot.json/png/svg), --record STEM the
-session as STEM.bas and STEM.inputs, which
-``hp9830 run STEM.bas --inputs STEM.inputs --at-keyboard`` replays to the same outputs.
+session as STEM.bas and STEM.inputs (and STEM.tape, the cassette as it was at power-on),
+which ``hp9830 run STEM.bas --inputs STEM.inputs --at-keyboard [--tape STEM.tape]``
+replays to the same outputs.  A tape the session wrote is written back to its file.
 
 Exit codes: 0 switched off, 2 usage or file errors.
 """
@@ -67,17 +68,15 @@ def _console(args: argparse.Namespace) -> int:
     if not (sys.stdin.isatty() and sys.stdout.isatty()):
         print("hp9830 console: needs a terminal (use 'hp9830 run' for batch runs)", file=sys.stderr)
         return 2
-    session = Session(source)
+    drive = None
     if args.tape is not None:
-        mount = getattr(session.machine, "mount_tape", None)
-        if mount is None:
-            print("hp9830 console: this machine has no cassette drive yet", file=sys.stderr)
-            return 2
+        from ..devices.cassette import CassetteDrive, TapeError, TapeImage
         try:
-            mount(args.tape)
-        except (OSError, ValueError) as err:
-            print(f"hp9830 console: cannot mount {args.tape}: {err}", file=sys.stderr)
+            drive = CassetteDrive(TapeImage.read(args.tape))
+        except TapeError as err:
+            print(f"hp9830 console: {err}", file=sys.stderr)
             return 2
+    session = Session(source, tape=drive)
     refused = [e.message() for e in session.machine.program.entry_errors]
     note = (f"{args.program.name}: {len(source.splitlines()) - len(refused)} lines typed in"
             if args.program else "")
@@ -106,9 +105,15 @@ def _save(session, args: argparse.Namespace, plot) -> int:
         if args.outdir is not None:
             session.save_outputs(args.outdir)
             saved.append(f"{args.outdir}/")
+        drive = session.machine.cassette
+        if drive is not None and drive.changed:
+            drive.image.write(args.tape)
+            saved.append(f"tape {args.tape}")
         if args.record is not None:
-            bas, inputs = session.record(args.record)
-            saved.append(f"{bas} and {inputs} (replay: hp9830 run {bas} --inputs {inputs} --at-keyboard)")
+            files = session.record(args.record)
+            tape = f" --tape {files[2]}" if len(files) > 2 else ""
+            saved.append(f"{' '.join(map(str, files))} (replay: hp9830 run {files[0]} --inputs {files[1]}"
+                         f" --at-keyboard{tape})")
     except OSError as err:
         print(f"hp9830 console: cannot write {err.filename}: {err.strerror}", file=sys.stderr)
         return 2

@@ -10,6 +10,7 @@ from __future__ import annotations
 import threading
 from pathlib import Path
 
+from ..devices.cassette import CassetteDrive
 from ..devices.keyboard import Action
 from ..language.listing import list_line
 from ..language.parser import parse_program
@@ -37,10 +38,14 @@ def is_program_line(text: str) -> bool:
 class Session:
     """The machine, switched on, with its keyboard in the terminal's hands."""
 
-    def __init__(self, source: str = "") -> None:
+    def __init__(self, source: str = "", tape: CassetteDrive | None = None) -> None:
+        from ..roms import cassette as _cassette_statements  # noqa: F401  (registers them)
         self.source = source
         self.keyboard = LiveKeyboard()
         self.machine = Machine(parse_program(source), self.keyboard, max_steps=NO_LIMIT)
+        self.machine.cassette = tape
+        #: the tape as it was at power-on, for the record of the session
+        self.tape_at_start = tape.image.to_bytes() if tape is not None else None
         self.trouble: str | None = None        # an internal error, said in the status line
         self._thread = threading.Thread(target=self._attend, name="hp9830A", daemon=True)
 
@@ -127,14 +132,19 @@ class Session:
         return list(plotter.sheets[-1]) if plotter is not None else []
 
     # -- files ------------------------------------------------------------------------------
-    def record(self, stem: Path) -> tuple[Path, Path]:
-        """The session as STEM.bas (the program at power-on) and STEM.inputs (every key
-        since): ``hp9830 run STEM.bas --inputs STEM.inputs --at-keyboard`` replays it."""
+    def record(self, stem: Path) -> list[Path]:
+        """The session as STEM.bas (the program at power-on), STEM.inputs (every key
+        since) and STEM.tape (the cassette at power-on, if there was one):
+        ``hp9830 run STEM.bas --inputs STEM.inputs --at-keyboard [--tape STEM.tape]``
+        replays it."""
         stem = Path(stem)
-        bas, inputs = stem.with_suffix(".bas"), stem.with_suffix(".inputs")
-        write_atomic(bas, self.source)
-        write_atomic(inputs, self.keyboard.script())
-        return bas, inputs
+        files = [stem.with_suffix(".bas"), stem.with_suffix(".inputs")]
+        write_atomic(files[0], self.source)
+        write_atomic(files[1], self.keyboard.script())
+        if self.tape_at_start is not None:
+            files.append(stem.with_suffix(".tape"))
+            write_atomic(files[2], self.tape_at_start)
+        return files
 
     def save_outputs(self, outdir: Path) -> None:
         """printer.txt, display.txt and the plotter's files, as ``hp9830 run`` writes them."""
