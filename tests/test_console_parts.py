@@ -135,3 +135,19 @@ def test_session_stores_a_program_on_its_tape_and_the_record_keeps_the_tape(tmp_
     replay = run_program("", Keyboard.from_file(files[1]), at_keyboard=True,
                          tape=CassetteDrive(start))
     assert replay.printer == " 42\n"
+
+
+def test_wait_takes_its_time_and_stop_cuts_it_short(session: Session) -> None:
+    for line in ["10 DISP \"TICK\"", "20 WAIT 20000", "30 GOTO 10", "RUN"]:
+        session.enter(line)
+    deadline = time.monotonic() + 30
+    while session.display != "TICK":
+        assert time.monotonic() < deadline, "the program never ran"
+        time.sleep(0.05)
+    time.sleep(0.3)
+    assert session.waiting is None                  # in the WAIT, not done with it
+    pressed = time.monotonic()
+    session.stop()
+    assert session.wait_idle(timeout=15)
+    assert time.monotonic() - pressed < 10          # far less than the 20 s of the WAIT
+    assert session.keyboard.recorded[-1].startswith("@STOP ")

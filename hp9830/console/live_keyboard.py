@@ -24,7 +24,7 @@ class LiveKeyboard(Keyboard):
         self._queue: queue.Queue[Action | None] = queue.Queue()
         self._lock = threading.Lock()
         self._idle = threading.Condition(self._lock)
-        self._stop = False
+        self._stop = threading.Event()      # STOP pressed, not yet seen (it also ends a WAIT)
         self._closed = False
         #: "halt", "input", "letter" while the machine waits for the keyboard, else None
         self.waiting: str | None = None
@@ -36,8 +36,8 @@ class LiveKeyboard(Keyboard):
         with self._lock:
             if self._closed:
                 return None
-            if self._stop:
-                self._stop = False
+            if self._stop.is_set():
+                self._stop.clear()
                 if waiting != "halt":      # STOP pressed while running reaches INPUT/LETTER
                     self.recorded.append(script_line(STOP))
                     return STOP
@@ -53,11 +53,17 @@ class LiveKeyboard(Keyboard):
             self.recorded.append(script_line(action))
         return action
 
+    def pause(self, seconds: float) -> None:
+        """WAIT takes its time with a person watching; STOP cuts it short (the program
+        halts at the next look at the STOP key)."""
+        if seconds > 0:
+            self._stop.wait(min(seconds, 32.767))
+
     def stop_pressed(self, statements: int) -> bool:
         with self._lock:
-            if not self._stop:
+            if not self._stop.is_set():
                 return False
-            self._stop = False
+            self._stop.clear()
             self.recorded.append(f"@STOP {statements}")
             return True
 
@@ -72,7 +78,7 @@ class LiveKeyboard(Keyboard):
             if self.waiting in ("input", "letter"):
                 self._queue.put(STOP)
             elif self.waiting is None:
-                self._stop = True
+                self._stop.set()
 
     def wait_idle(self, timeout: float) -> bool:
         """Block until the machine waits with no key left to use (False on timeout)."""

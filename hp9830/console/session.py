@@ -53,7 +53,9 @@ class Session:
     def start(self) -> None:
         self._thread.start()
 
-    def switch_off(self, wait: float = 2.0) -> None:
+    def switch_off(self, wait: float = 5.0) -> None:
+        """STOP whatever runs, then the power switch."""
+        self.keyboard.press_stop()
         self.keyboard.close()
         self._thread.join(wait)
 

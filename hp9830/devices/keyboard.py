@@ -120,6 +120,9 @@ class Keyboard:
         self._next += 1
         return action
 
+    def pause(self, seconds: float) -> None:
+        """WAIT: the machine idles; a script's keyboard does not spend the time."""
+
     def stop_pressed(self, statements: int) -> bool:
         """Asked every 256 statements while a program runs, with the number carried out
         since power-on: True (and the action is used) when the next action is ``@STOP n``

@@ -65,11 +65,13 @@ class Compiler:
     _rem = _data = _def = _dim = _format = _noop
 
     def _wait(self, index, st: ast.Wait) -> Op:
-        """WAIT n: the time is not spent in a batch run, but n is evaluated (and may err)."""
+        """WAIT n: n milliseconds pass at the keyboard (a script's keyboard does not spend
+        them, a person's does), but n is always evaluated (and may err)."""
         millis = self.x.number(st.millis)
+        keyboard = self.m.keyboard
 
         def wait() -> None:
-            millis()
+            keyboard.pause(float(millis()) / 1000)
         return wait
 
     # -- assignment -------------------------------------------------------------------------
