@@ -151,3 +151,14 @@ def test_wait_takes_its_time_and_stop_cuts_it_short(session: Session) -> None:
     assert session.wait_idle(timeout=15)
     assert time.monotonic() - pressed < 10          # far less than the 20 s of the WAIT
     assert session.keyboard.recorded[-1].startswith("@STOP ")
+
+
+def test_the_package_offers_the_live_machine_without_a_terminal() -> None:
+    import hp9830
+    s = hp9830.Session()
+    s.start()
+    try:
+        s.enter("2+3*4")
+        assert s.wait_idle() and s.display == " 14"
+    finally:
+        s.switch_off()

@@ -17,7 +17,8 @@ session as STEM.bas and STEM.inputs (and STEM.tape, the cassette as it was at po
 which ``hp9830 run STEM.bas --inputs STEM.inputs --at-keyboard [--tape STEM.tape]``
 replays to the same outputs.  A tape the session wrote is written back to its file.
 
-Exit codes: 0 switched off, 2 usage or file errors.
+Exit codes: 0 switched off, 2 usage or file errors, 3 an internal error of the emulator
+(reported, never a traceback; what was asked for is still saved).
 """
 from __future__ import annotations
 
@@ -91,6 +92,12 @@ def _console(args: argparse.Namespace) -> int:
     session.start()
     try:
         console.run()
+    except Exception as err:         # a defect of the terminal side: no traceback, keep the work
+        print(f"hp9830 console: internal error ({type(err).__name__}: {err}); please report it",
+              file=sys.stderr)
+        session.switch_off()
+        _save(session, args, console.plot)
+        return 3
     finally:
         session.switch_off()
     return _save(session, args, console.plot)
