@@ -1,10 +1,10 @@
 """Interpreter speed: a 200 000-pass loop against the same loop in Python, and cold start.
 
 1. ``10 X=0 / 20 FOR I=1 TO 200000 / 30 X=X+SQR(I)*0.5 / 40 NEXT I / 50 PRINT X`` run
-   by ``hp9830.run`` (entry, compile and run, one run), then the loop hand-written in
-   Python with the machine's 12-digit decimal arithmetic (the contexts of
-   ``hp9830.machine.numbers``: SQR truncated to 12 digits, products and sums rounded).
-   Both must print the same number.  Target: interpreter <= 5 x the Python loop.
+   by ``hp9830.run`` (entry, compile and run, one run), against the same computation as a
+   plain Python ``decimal`` loop with a 12-digit context set once.  The interpreter's
+   result must equal the machine's arithmetic unit (``hp9830.numbers``) driven directly.
+   Target: interpreter <= 3 x the plain loop.
 2. ``hp9830 run`` of a 3-line program in a fresh process, best of 5.  Target <= 0.5 s.
 
 Run: ``python bench/bench_interpreter.py [--passes N] [--profile]``; ``--profile``
@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import cProfile
+import decimal
 import io
 import pstats
 import shutil
@@ -26,9 +27,9 @@ from pathlib import Path
 
 import hp9830
 from hp9830.machine.formatting import format_number
-from hp9830.machine.numbers import MACHINE, TRUNCATE, WIDE
+from hp9830.numbers import Arithmetic
 
-RATIO_TARGET = 5.0
+RATIO_TARGET = 3.0
 COLD_TARGET = 0.5
 
 
@@ -48,16 +49,25 @@ def interpreter_loop(passes: int) -> tuple[float, str]:
     return seconds, result.printer.strip()
 
 
-def python_loop(passes: int) -> tuple[float, str]:
-    """The same loop in Python: Decimal in the machine's 12-digit contexts."""
+def python_loop(passes: int) -> float:
+    """Seconds for the same loop in plain Python ``decimal``, a 12-digit context set once."""
+    decimal.getcontext().prec = 12
     start = time.perf_counter()
     x = Decimal(0)
     half = Decimal("0.5")
     for i in range(1, passes + 1):
-        root = TRUNCATE.plus(WIDE.sqrt(Decimal(i)))   # SQR: truncated to 12 digits
-        x = MACHINE.add(x, MACHINE.multiply(root, half))   # rounded sums and products
-    seconds = time.perf_counter() - start
-    return seconds, format_number(x).strip()
+        x = x + Decimal(i).sqrt() * half
+    return time.perf_counter() - start
+
+
+def machine_loop(passes: int) -> str:
+    """The loop's result from the arithmetic unit driven directly (no interpreter)."""
+    unit = Arithmetic()
+    x = Decimal(0)
+    half = Decimal("0.5")
+    for i in range(1, passes + 1):
+        x = unit.add(x, unit.mul(unit.sqr(Decimal(i)), half))
+    return format_number(x).strip()
 
 
 def command() -> list[str]:
@@ -100,11 +110,12 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     basic_s, basic_out = interpreter_loop(args.passes)
-    python_s, python_out = python_loop(args.passes)
+    python_s = python_loop(args.passes)
+    unit_out = machine_loop(args.passes)
     ratio = basic_s / python_s
-    print(f"loop of {args.passes} passes: X={basic_out} (interpreter), X={python_out} (Python)")
-    if basic_out != python_out:
-        print("  the two results differ: the Python loop is not the machine's arithmetic")
+    print(f"loop of {args.passes} passes: X={basic_out} (interpreter), X={unit_out} (unit)")
+    if basic_out != unit_out:
+        print("  the two results differ: the interpreter does not use the arithmetic unit")
     print(f"  interpreter {basic_s:8.3f} s   ({basic_s / args.passes * 1e6:6.2f} us per pass)")
     print(f"  Python      {python_s:8.3f} s   ({python_s / args.passes * 1e6:6.2f} us per pass)")
     print(f"  ratio       {ratio:8.2f} x   target <= {RATIO_TARGET:g} x: "

@@ -8,7 +8,7 @@ from pathlib import Path
 BENCH = Path(__file__).resolve().parents[1] / "bench"
 
 
-def test_interpreter_benchmark_runs_and_both_loops_agree() -> None:
+def test_interpreter_benchmark_runs_and_agrees_with_the_arithmetic_unit() -> None:
     done = subprocess.run([sys.executable, str(BENCH / "bench_interpreter.py"), "--passes", "300"],
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr

@@ -16,7 +16,7 @@ from hp9830.language import ast
 from hp9830.machine.errors import BasicError
 from hp9830.machine.formatting import format_number
 from hp9830.machine.matrix import MatrixROM
-from hp9830.machine.numbers import Arithmetic
+from hp9830.numbers import Arithmetic
 from hp9830.machine.storage import NumArray
 from hp9830.runner import run_program
 

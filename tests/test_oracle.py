@@ -1,7 +1,9 @@
 """The real-firmware corpus: every case must reproduce the 9830A's output byte for byte.
 
-Each ``tests/oracle/NAME.bas`` was run on the genuine HP 9830A ROMs; the expected
-printer lines, display states, entry errors and pen moves are the files beside it.
+Each ``NAME.bas`` in ``tests/oracle/`` (the first corpus), ``tests/oracle3/`` (the third:
+arithmetic, functions, keywords, font) and ``tests/firmware/<topic>/`` (probes written for
+this project) was run on the genuine HP 9830A ROMs; the expected printer lines, display
+states, entry errors and pen moves are the files beside it.
 The comparison rules are those of ``oracle-score``: printer byte for byte; the final
 display state equal and every settled display state present in order; the same entry
 errors; the same number of pen moves, each within one plotter unit, same pen state.
@@ -16,17 +18,19 @@ import pytest
 from hp9830.devices.keyboard import Keyboard
 from hp9830.runner import run_program
 
-ORACLE = Path(__file__).with_name("oracle")
-CASES = sorted(p.stem for p in ORACLE.glob("*.bas"))
+TESTS = Path(__file__).parent
+CORPORA = [TESTS / "oracle", TESTS / "oracle3", *sorted((TESTS / "firmware").glob("*/"))]
+CASES = [f"{folder.relative_to(TESTS)}/{p.stem}" for folder in CORPORA if folder.is_dir()
+         for p in sorted(folder.glob("*.bas"))]
 
 
 def settled(lines: list[str]) -> list[str]:
     return [a for a, b in zip(lines, lines[1:] + [None]) if b is None or not b.startswith(a)]
 
 
-def run_case(name: str):
-    source = (ORACLE / f"{name}.bas").read_text(encoding="utf-8")
-    inputs = ORACLE / f"{name}.inputs"
+def run_case(case: str):
+    source = (TESTS / f"{case}.bas").read_text(encoding="utf-8")
+    inputs = TESTS / f"{case}.inputs"
     keyboard = Keyboard.from_file(inputs) if inputs.exists() else Keyboard()
     return run_program(source, keyboard)
 
@@ -34,6 +38,8 @@ def run_case(name: str):
 @pytest.mark.parametrize("name", CASES)
 def test_oracle_case(name: str) -> None:
     result = run_case(name)
+    ORACLE = TESTS / Path(name).parent
+    name = Path(name).name
     printer = ORACLE / f"{name}.printer.txt"
     if printer.exists():
         assert result.printer == printer.read_text(encoding="utf-8")

@@ -75,7 +75,7 @@ from typing import Any, Union
 
 from hp9830.devices.lettering import CharacterCell, char_code, glyph_moves
 from hp9830.machine.errors import BasicError
-from hp9830.machine.numbers import TRUNCATE
+from hp9830.numbers import TRUNCATE
 from hp9830.outfiles import write_atomic
 
 Number = Union[Decimal, int, float]

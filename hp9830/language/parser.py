@@ -13,7 +13,7 @@ from pathlib import Path
 from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedInput, VisitError
 
-from ..machine import numbers
+from .. import numbers
 from ..machine.errors import BasicError
 from ..machine.memory import EMPTY_FREE_WORDS, NUMBER_WORDS
 from . import ast

@@ -10,6 +10,7 @@ from decimal import ROUND_HALF_UP, Decimal
 from typing import Callable, Optional
 
 from ..language import ast
+from ..numbers.arithmetic import compare
 from .errors import BasicError
 from .expressions import ExpressionCompiler
 from .formatting import NumberFormat
@@ -284,8 +285,7 @@ class Compiler:
                 if frames[k][0] == name:
                     del frames[k:]
                     break
-            value = scalars[name]
-            if (value > lim) if stp >= 0 else (value < lim):
+            if compare(scalars[name], lim) * (1 if stp >= 0 else -1) > 0:
                 return after + 1
             frames.append((name, lim, stp, body))
             return None
@@ -307,7 +307,7 @@ class Compiler:
             _, lim, stp, body = frames[k]
             value = add(scalars[name], stp)
             scalars[name] = value
-            if (value > lim) if stp >= 0 else (value < lim):
+            if compare(value, lim) * (1 if stp >= 0 else -1) > 0:
                 frames.pop()
                 return None
             return body

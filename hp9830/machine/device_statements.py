@@ -12,7 +12,7 @@ from ..devices.keyboard import ScriptError, StopPressed
 from .errors import BasicError
 from .format_spec import format_label, write_lines
 from .formatting import PrintLayout, format_number
-from .numbers import constant
+from ..numbers import constant
 
 
 PRINTER_SELECT_CODE = 15

@@ -5,6 +5,10 @@ is for humans only, the machine itself shows just ``ERROR nn IN LINE mmm``.
 """
 from __future__ import annotations
 
+from ..numbers.errors import BasicError
+
+__all__ = ["BasicError", "ERROR_MEANINGS"]
+
 ERROR_MEANINGS: dict[int, str] = {
     1: "memory/ROM configuration error", 2: "memory overflow",
     3: "statement not allowed in keyboard mode",
@@ -47,22 +51,3 @@ ERROR_MEANINGS: dict[int, str] = {
     100: "numeric overflow", 101: "numeric underflow", 102: "LOG or LGT of zero",
     103: "division by zero", 104: "zero to a negative power",
 }
-
-class BasicError(Exception):
-    """An HP 9830A error: ``code`` is the number the display shows."""
-
-    def __init__(self, code: int, line: int | None = None) -> None:
-        super().__init__(code, line)
-        self.code = code
-        self.line = line
-        #: for a recoverable error inside PRINT: where its echo on the display starts
-        self.tail_from: int | None = None
-
-    def message(self) -> str:
-        """The display text: ``ERROR nn IN LINE mmm`` (or ``ERROR nn`` from the keyboard)."""
-        if self.line is None:
-            return f"ERROR {self.code}"
-        return f"ERROR {self.code} IN LINE {self.line}"
-
-    def __str__(self) -> str:
-        return self.message()

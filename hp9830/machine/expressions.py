@@ -12,7 +12,8 @@ from typing import Callable
 
 from ..language import ast
 from .errors import BasicError
-from .numbers import ONE, PI, ZERO, leading_constant
+from ..numbers import ONE, PI, ZERO, leading_constant
+from ..numbers.arithmetic import compare
 from .storage import subscript
 
 from .state import MachineState
@@ -82,8 +83,8 @@ class ExpressionCompiler:
             return lambda: ONE if (left() != 0) & (right() != 0) else ZERO
         if op == "OR":
             return lambda: ONE if (left() != 0) | (right() != 0) else ZERO
-        compare = RELATIONS[op]
-        return lambda: ONE if compare(left(), right()) else ZERO
+        relation = NUMBER_RELATIONS[op]
+        return lambda: ONE if relation(compare(left(), right())) else ZERO
 
     def _call(self, node: ast.Call) -> Num:
         arg = self.number(node.arg)
@@ -140,6 +141,12 @@ class ExpressionCompiler:
         value = self.number(node)
         return lambda: value() != 0
 
+
+#: how each relation reads the firmware's comparison (the sign of the difference)
+NUMBER_RELATIONS = {
+    "=": lambda c: c == 0, "#": lambda c: c != 0, "<": lambda c: c < 0,
+    ">": lambda c: c > 0, "<=": lambda c: c <= 0, ">=": lambda c: c >= 0,
+}
 
 RELATIONS = {
     "=": lambda x, y: x == y, "#": lambda x, y: x != y, "<": lambda x, y: x < y,

@@ -11,7 +11,7 @@ from decimal import Decimal
 from ..language.format_spec import FormatItem, FormatSpec, Literal, NewLine, NumericField
 from .errors import BasicError
 from .formatting import QUANTIZE, e_body
-from .numbers import TRUNCATE
+from ..numbers import TRUNCATE
 
 INVALID_FORMAT = 84   # run time: a numeric item and a FORMAT with no numeric field
 

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from decimal import ROUND_HALF_UP, Context, Decimal
 from typing import Callable
 
-from .numbers import TRUNCATE
+from ..numbers import TRUNCATE
 
 #: Enough precision for quantizing any 12-digit value of exponent -99..+99.
 QUANTIZE = Context(prec=300, rounding=ROUND_HALF_UP)

@@ -13,7 +13,7 @@ from decimal import Decimal
 
 from .errors import BasicError
 from .formatting import format_number
-from .numbers import ONE, ZERO
+from ..numbers import ONE, ZERO
 from .storage import NumArray, subscript
 
 from ..language import ast

@@ -15,7 +15,7 @@ from ..language.parser import enter_line, parse_statement
 from .compiler import ROM_STATEMENTS, Compiler
 from .memory import free_words_after_run
 from .errors import BasicError
-from .numbers import RND_SEED
+from ..numbers import RND_SEED
 from .state import Halt
 
 #: statements the keyboard may execute directly (others are ERROR 3 there)

@@ -21,7 +21,7 @@ from .device_statements import DeviceStatements, KeyboardWait
 from .errors import BasicError
 from .formatting import NumberFormat, PrintLayout
 from .matrix import MatrixROM
-from .numbers import Arithmetic
+from ..numbers import Arithmetic
 from .operator import OperatorPanel
 from .state import Halt
 from .storage import NumArray, StrVar

@@ -1,0 +1,12 @@
+"""The HP 9830A's arithmetic unit, alone: 12-digit decimal values, the operators and
+functions as the firmware computes them, constant conversion and the machine's
+recoverable errors.  Imports nothing else of the project.
+"""
+from .errors import BasicError
+from .literals import NUMBER_SYNTAX, constant, leading_constant
+from .unit import RND_SEED, Arithmetic, ArithmeticUnit
+from .value import DIGITS, HUGE, ONE, PI, ROUND, TRUNCATE, ZERO, truncate
+
+__all__ = ["BasicError", "NUMBER_SYNTAX", "constant", "leading_constant", "RND_SEED",
+           "Arithmetic", "ArithmeticUnit", "DIGITS", "HUGE", "ONE", "PI", "ROUND",
+           "TRUNCATE", "ZERO", "truncate"]

@@ -1,0 +1,22 @@
+"""The exception every unit of the machine raises: an HP 9830A error number."""
+from __future__ import annotations
+
+
+class BasicError(Exception):
+    """An HP 9830A error: ``code`` is the number the display shows."""
+
+    def __init__(self, code: int, line: int | None = None) -> None:
+        super().__init__(code, line)
+        self.code = code
+        self.line = line
+        #: for a recoverable error inside PRINT: where its echo on the display starts
+        self.tail_from: int | None = None
+
+    def message(self) -> str:
+        """The display text: ``ERROR nn IN LINE mmm`` (or ``ERROR nn`` from the keyboard)."""
+        if self.line is None:
+            return f"ERROR {self.code}"
+        return f"ERROR {self.code} IN LINE {self.line}"
+
+    def __str__(self) -> str:
+        return self.message()

@@ -1,0 +1,130 @@
+"""The arithmetic unit: operators and functions with the machine's error behaviour.
+
+A recoverable error (overflow ERROR 100, underflow 101, LOG(0) 102, division by zero
+and TAN at a pole 103, zero to a negative power 104) does not stop the statement: the
+firmware's substitute value is used, the statement finishes, then the machine halts.
+``pending`` holds the first such error of the statement for the run loop to raise.
+"""
+from __future__ import annotations
+
+from decimal import ROUND_FLOOR, Decimal
+
+from . import functions
+from .arithmetic import add as _add, div as _div, mul as _mul
+from .errors import BasicError
+from .functions import Recoverable, huge
+from .value import MAX_EXPONENT, MIN_EXPONENT, ONE, TRUNCATE, ZERO
+
+#: frac(PI/2): the power-on state of RND
+RND_SEED = Decimal("0.5707963268")
+_RND_FACTOR = Decimal(841)
+
+
+class ArithmeticUnit:
+    """The 9830A's arithmetic: values are Decimals of at most 12 digits."""
+
+    def __init__(self) -> None:
+        self.pending: BasicError | None = None
+        self.angle = "RAD"
+        self.rnd_state = RND_SEED
+
+    # -- recoverable errors -------------------------------------------------------
+    def recover(self, code: int, value: Decimal) -> Decimal:
+        """Note a recoverable error (the first of the statement) and go on with ``value``."""
+        if self.pending is None:
+            self.pending = BasicError(code)
+        return value
+
+    def _ranged(self, value: Decimal) -> Decimal:
+        exp = value.adjusted()
+        if exp > MAX_EXPONENT:
+            return self.recover(100, huge(value < 0))
+        if exp < MIN_EXPONENT:
+            return self.recover(101, ZERO) if value else ZERO
+        return value
+
+    # -- operators ---------------------------------------------------------------
+    def add(self, a: Decimal, b: Decimal) -> Decimal:
+        r = _add(a, b)
+        return r if MIN_EXPONENT <= r.adjusted() <= MAX_EXPONENT or not r else self._ranged(r)
+
+    def sub(self, a: Decimal, b: Decimal) -> Decimal:
+        r = _add(a, -b)
+        return r if MIN_EXPONENT <= r.adjusted() <= MAX_EXPONENT or not r else self._ranged(r)
+
+    def mul(self, a: Decimal, b: Decimal) -> Decimal:
+        r = _mul(a, b)
+        return r if MIN_EXPONENT <= r.adjusted() <= MAX_EXPONENT or not r else self._ranged(r)
+
+    def div(self, a: Decimal, b: Decimal) -> Decimal:
+        if not b:
+            return self.recover(103, huge((a < 0) != b.is_signed()))
+        r = _div(a, b)
+        return r if MIN_EXPONENT <= r.adjusted() <= MAX_EXPONENT or not r else self._ranged(r)
+
+    @staticmethod
+    def neg(a: Decimal) -> Decimal:
+        return -a if a else ZERO
+
+    def power(self, a: Decimal, b: Decimal) -> Decimal:
+        try:
+            return functions.power(a, b)
+        except Recoverable as r:
+            return self.recover(r.code, r.value)
+
+    # -- mainframe functions -----------------------------------------------------
+    def _call(self, f, *args) -> Decimal:
+        try:
+            return f(*args)
+        except Recoverable as r:
+            return self.recover(r.code, r.value)
+
+    def sqr(self, x: Decimal) -> Decimal:
+        return self._call(functions.sqr, x)
+
+    def exp(self, x: Decimal) -> Decimal:
+        return self._call(functions.exp, x)
+
+    def log(self, x: Decimal) -> Decimal:
+        return self._call(functions.log, x)
+
+    def lgt(self, x: Decimal) -> Decimal:
+        return self._call(functions.lgt, x)
+
+    def sin(self, x: Decimal) -> Decimal:
+        return self._call(functions.sin, x, self.angle)
+
+    def cos(self, x: Decimal) -> Decimal:
+        return self._call(functions.cos, x, self.angle, self.sub)
+
+    def tan(self, x: Decimal) -> Decimal:
+        return self._call(functions.tan, x, self.angle)
+
+    def atn(self, x: Decimal) -> Decimal:
+        return self._call(functions.atn, x, self.angle)
+
+    @staticmethod
+    def abs_(x: Decimal) -> Decimal:
+        return abs(x)
+
+    @staticmethod
+    def int_(x: Decimal) -> Decimal:
+        return x.to_integral_value(rounding=ROUND_FLOOR) if x else ZERO
+
+    @staticmethod
+    def sgn(x: Decimal) -> Decimal:
+        return ZERO if x == 0 else (ONE if x > 0 else -ONE)
+
+    # -- RND ---------------------------------------------------------------------------
+    def rnd(self, x: Decimal) -> Decimal:
+        """x <- frac(841 x), from the power-on seed frac(PI/2); RND(-x) reseeds with |x|."""
+        if x < 0:
+            self.rnd_state = -x
+        product = _RND_FACTOR * self.rnd_state
+        frac = product - product.to_integral_value(rounding=ROUND_FLOOR)
+        self.rnd_state = TRUNCATE.plus(frac) if frac else ZERO
+        return self.rnd_state
+
+
+#: the name the rest of the machine knows the unit by
+Arithmetic = ArithmeticUnit
