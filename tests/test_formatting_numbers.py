@@ -62,9 +62,12 @@ def test_standard_literals_print_as_the_firmware_printed_them(case: str) -> None
         ("-1E10", "-1.00000E+10"),
         ("0.000123456789", " 1.23457E-04"),
         ("99999.5", " 99999.5"),
-        ("0.500000000001", " 0.500000000"),  # DEG SIN(30): 30*PI/180 with PI = 3.1415926536
-        ("1.61977519002", " 1.619775190"),  # RAD TAN(45) after reduction by 14*PI
-        ("1.00000000096", " 1.000000001"),  # a rounding carry into the last digit
+        ("0.500000000001", " 0.5"),  # firmware: only m1..m10 count (fmt_standard_digits)
+        ("0.500000000006", " 0.5"),
+        ("7595.51038068", " 7595.51038"),
+        ("100.0000009", " 100.0000009"),
+        ("1.61977518996", " 1.619775190"),  # rounding at m10 keeps the zero it makes
+        ("1.00000000006", " 1"),
         ("0.841470984807", " 0.841470985"),  # SIN(1)
     ],
 )

@@ -139,7 +139,18 @@ def number_literal(text: str) -> ast.Num:
         value = numbers.constant(sign + mantissa + ("E" + exponent if "E" in text else ""))
     except OverflowError:
         raise BasicError(11) from None
-    return ast.Num(value, sign + _listed_mantissa(mantissa) + _listed_exponent(exponent, "E" in text))
+    if "E" in text:
+        return ast.Num(value, sign + _normalised_e_form(value))
+    return ast.Num(value, sign + _listed_mantissa(mantissa))
+
+
+def _normalised_e_form(value) -> str:
+    """How LIST shows a constant typed with an exponent: the stored value, one digit before
+    the point (12.3456789012E2 lists as 1.23456789012E+03, 1E0 as 1E+00)."""
+    digits = "".join(map(str, abs(value).normalize().as_tuple().digits)) if value else "0"
+    exp = abs(value).adjusted() if value else 0
+    mantissa = digits[0] + ("." + digits[1:] if len(digits) > 1 else "")
+    return f"{mantissa}E{'-' if exp < 0 else '+'}{abs(exp):02d}"
 
 
 def _listed_mantissa(mantissa: str) -> str:
@@ -155,13 +166,6 @@ def _listed_mantissa(mantissa: str) -> str:
     frac = frac.rstrip("0")
     whole = whole or "0"
     return whole + ("." + frac if frac else "")
-
-
-def _listed_exponent(exponent: str, present: bool) -> str:
-    if not present:
-        return ""
-    sign = "-" if exponent.startswith("-") else "+"
-    return f"E{sign}{int(exponent.lstrip('+-')):02d}"
 
 
 @v_args(inline=True)

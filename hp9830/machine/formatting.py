@@ -78,11 +78,10 @@ def _fixed_text(x: Decimal, n: int) -> str:
 def _standard_text(x: Decimal) -> str:
     """STANDARD: fixed notation for 0.01 <= |x| with at most 10 integer digits, else E.
 
-    How many digits are shown depends on the 12-digit mantissa m1..m12 [inf,
-    fits every firmware output seen]: when m11 m12 are 00 (exact in 10 digits)
-    or m11 is 1..4, the trailing zeros of m1..m10 are dropped
-    (12345.6789012 -> 12345.6789); otherwise (m11 >= 5, or m11 = 0 with m12
-    set, e.g. SIN(30) = 0.500000000001) all 10 digits count.  The value is then
+    How many digits are shown is read off the first 10 digits m1..m10 of the 12-digit
+    mantissa alone: their trailing zeros are dropped (7595.51038068 -> 7595.51038,
+    0.500000000006 -> 0.5, 100.0000009 -> 100.0000009; firmware probe
+    tests/firmware/numbers/fmt_standard_digits).  The value is then
     rounded half away from zero at that digit, within at most 9 decimals and 10
     digit positions (a leading '0.' takes one); zeros produced by the rounding
     stay (0.499999999999 -> 0.500000000), unless the carry adds an integer digit:
@@ -94,12 +93,8 @@ def _standard_text(x: Decimal) -> str:
     exp = a.adjusted()
     if a < Decimal("0.01") or exp >= 10:
         return _sign(x) + e_body(a, 5)
-    digits = "".join(map(str, a.as_tuple().digits)).ljust(12, "0")
-    head, guard = digits[:10], digits[10:12]
-    if guard == "00" or guard[0] in "1234":
-        significant = len(head.rstrip("0")) or 1
-    else:
-        significant = 10
+    head = "".join(map(str, a.as_tuple().digits))[:10]
+    significant = len(head.rstrip("0")) or 1
     needed = max(0, significant - 1 - exp)
     available = 9 - max(exp, 0)
     decimals = min(needed, available)

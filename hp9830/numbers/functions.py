@@ -138,12 +138,11 @@ def cos(x: Decimal, unit: str, subtract) -> Decimal:
 def tan(x: Decimal, unit: str) -> Decimal:
     theta, sign, quarters = _reduced(x, unit)
     if theta is None:
-        if quarters == 0:
-            return ZERO
-        raise Recoverable(103, HUGE)
+        # at a pole the firmware gives its largest number, with no error (ar_limits)
+        return ZERO if quarters == 0 else HUGE
     c = _series(theta, sine=False)
     if c == 0:
-        raise Recoverable(103, HUGE)
+        return HUGE
     return in_range(WIDE.divide(_series(theta, sine=True), c))
 
 
