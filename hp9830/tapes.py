@@ -49,6 +49,8 @@ def extract_text(image: TapeImage, number: int) -> str:
     drive = CassetteDrive(image)
     f = drive.find(number)
     kind = f.header.type
+    if f.damaged:
+        raise CassetteError(59, f"file {number}: its checksum is wrong (damaged tape)")
     if kind == cassette.PROGRAM_FILE:
         return "".join(line + "\n" for line in ["", *program_listing(f.words), ""])
     if kind == cassette.DATA_FILE:

@@ -106,21 +106,34 @@ def test_a_tape_stored_here_reads_back_identically(tmp_path):
     assert tapes.extract_text(again, 1) == (HERE / "t1-listing" / "file04.list.txt").read_text()
 
 
-def test_mark_lays_the_files_out_as_the_firmware_does():
+def test_mark_after_rewind_lays_the_files_out_as_the_firmware_does():
     image = TapeImage()
-    CassetteDrive(image).mark(6, 400)
+    drive = CassetteDrive(image)
+    drive.rewind()
+    drive.mark(6, 400)
     firmware = TapeImage.read(T1)
     assert [f.start for f in image.files()] == [f.start for f in firmware.files()]
     assert len(image.cells) == len(firmware.cells)
 
 
-@pytest.mark.parametrize("damage", ["truncate", "checksum", "odd", "garbage"])
+def test_a_file_whose_checksum_is_wrong_is_error_59_and_the_tape_is_left_alone(tmp_path, capsys):
+    data = bytearray(T1.read_bytes())
+    data[2 * 600 + 1] ^= 0x01                   # a word inside program file 0
+    path = tmp_path / "bad.tape"
+    path.write_bytes(bytes(data))
+    assert tapes.main(["extract", str(path), "0"]) == 1
+    assert "ERROR 59" in capsys.readouterr().err
+    assert tapes.main(["extract", str(path), "1"]) == 0       # the other files are sound
+    assert path.read_bytes() == bytes(data)
+
+
+@pytest.mark.parametrize("damage", ["truncate", "header", "odd", "garbage"])
 def test_a_bad_tape_is_a_clear_error_and_is_left_alone(tmp_path, damage, capsys):
     data = bytearray(T1.read_bytes())
     if damage == "truncate":
         data = data[:1200]                     # inside program file 0
-    elif damage == "checksum":
-        data[2 * 600 + 1] ^= 0x01               # a word inside program file 0
+    elif damage == "header":
+        data[2 * 520 + 1] ^= 0x01               # a word of file 0's header
     elif damage == "odd":
         data = data[:-1]
     else:

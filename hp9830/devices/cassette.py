@@ -44,8 +44,10 @@ NULL_FILE, KEY_FILE, DATA_FILE, PROGRAM_FILE, BINARY_FILE = 0, 1, 2, 3, 4
 TYPE_NAMES = {NULL_FILE: "null", KEY_FILE: "key", DATA_FILE: "data",
               PROGRAM_FILE: "program", BINARY_FILE: "binary program"}
 
-#: header words 7-11 as the firmware's MARK leaves them on a freshly started machine
+#: header words 7-11 as the firmware's MARK leaves them: typed at the keyboard of a
+#: freshly started machine, and run in a program (the firmware itself ignores them)
 MARK_BOOKKEEPING = (0x0000, 0x0000, 0x3BFF, 0x0000, 0x068E)
+PROGRAM_MARK_BOOKKEEPING = (0x0000,) * 5
 
 
 class TapeError(Exception):
@@ -93,6 +95,7 @@ class TapeFile:
     start: int                       # cell index of its FILE_MARK
     header: FileHeader
     words: list[int] = field(default_factory=list)
+    damaged: bool = False            # its words do not add up to their checksum
 
 
 class TapeImage:
@@ -109,8 +112,10 @@ class TapeImage:
         if not data:
             raise TapeError(f"{name}: not a cassette image (empty file)")
         cells = [(data[i] << 8) | data[i + 1] for i in range(0, len(data), 2)]
-        if any(c > 0x1FF for c in cells):
-            raise TapeError(f"{name}: not a cassette image (cells beyond 9 bits)")
+        # the drive reads a cell's low 9 bits; a few images carry stray high bits (the
+        # firmware never sees them), but a file of something else is mostly such cells
+        if sum(c > 0x1FF for c in cells) * 20 > len(cells):
+            raise TapeError(f"{name}: not a cassette image (its cells are not 9-bit tape bytes)")
         image = cls(cells)
         image.files(name)          # checks the structure (truncation, checksums)
         return image
@@ -162,9 +167,7 @@ class TapeImage:
         cells = self.cells
         i = 0
         while i < len(cells):
-            if cells[i] != FILE_MARK:
-                if cells[i] & CONTROL:
-                    raise TapeError(f"{name}: unknown control byte {cells[i] & 0xFF:#04x} at cell {i}")
+            if cells[i] & 0x1FF != FILE_MARK:
                 i += 1
                 continue
             head_end = i + 1 + 2 * (HEADER_WORDS + 1)
@@ -185,17 +188,18 @@ class TapeImage:
             if header.used and body_end > len(cells):
                 raise TapeError(f"{name}: file {header.number} is truncated")
             words: list[int] = []
+            damaged = False
             if header.used:
                 words = [self.word_at(head_end + 2 * k) for k in range(header.used + 1)]
-                if checksum(words[:-1]) != words[-1]:
-                    raise TapeError(f"{name}: file {header.number}: checksum wrong (ERROR 59)")
+                damaged = checksum(words[:-1]) != words[-1]
                 words = words[:-1]
-            out.append(TapeFile(i, header, words))
+            out.append(TapeFile(i, header, words, damaged))
             i = head_end
         return out
 
     # -- writing files ------------------------------------------------------------------------
-    def mark(self, first_number: int, count: int, size: int, at_cell: int | None = None) -> None:
+    def mark(self, first_number: int, count: int, size: int, at_cell: int | None = None,
+             bookkeeping: tuple[int, ...] = MARK_BOOKKEEPING) -> None:
         """MARK: ``count`` files of ``size`` words numbered from ``first_number``, written
         from ``at_cell`` (the start of the tape: after the leader); what followed is lost."""
         start = LEADER_CELLS if at_cell is None else at_cell
@@ -205,7 +209,7 @@ class TapeImage:
             self.cells[:start] = [0] * start
         pos = start
         for k in range(count):
-            header = FileHeader(first_number + k, 0, NULL_FILE, size)
+            header = FileHeader(first_number + k, 0, NULL_FILE, size, bookkeeping=bookkeeping)
             self._write_header(pos, header)
             pos += FILE_OVERHEAD_CELLS + 3 * size
             self._grow(pos)
@@ -233,23 +237,33 @@ def blank_cells() -> list[int]:
 class CassetteDrive:
     """The drive with a cassette in it: the tape, where it stands, and the file operations.
 
-    ``position`` is the index (in tape order) of the file the head is at; ``changed``
-    tells whether anything was written since the cassette went in.
+    ``position`` is the index (in tape order) of the file the head is at; a cassette goes
+    in standing at its first file mark.  ``at_start`` is the head at the very start of the
+    tape (after REWIND): MARK then writes the leader first.  ``at_clear_leader``: a search
+    ran off the end of the tape; every operation but REWIND is ERROR 58 until then.
+    ``changed`` tells whether anything was written since the cassette went in.
     """
 
     def __init__(self, image: TapeImage | None = None) -> None:
         self.image = image
         self.position = 0
+        self.at_start = False
+        self.at_clear_leader = False
         self.changed = False
 
     def _tape(self) -> TapeImage:
         if self.image is None:
             raise CassetteError(58, "no cassette in the drive")
+        if self.at_clear_leader:
+            raise CassetteError(58, "the tape stands at its clear leader: REWIND it")
         return self.image
 
     def rewind(self) -> None:
-        self._tape()
+        if self.image is None:
+            raise CassetteError(58, "no cassette in the drive")
         self.position = 0
+        self.at_start = True
+        self.at_clear_leader = False
 
     def files(self) -> list[TapeFile]:
         try:
@@ -262,7 +276,9 @@ class CassetteDrive:
         for index, f in enumerate(self.files()):
             if f.header.number == number:
                 self.position = index
+                self.at_start = False
                 return f
+        self.at_clear_leader = True
         raise CassetteError(58, f"file {number} is not on the tape")
 
     def from_position(self) -> list[TapeFile]:
@@ -272,24 +288,37 @@ class CassetteDrive:
     def tlist(self) -> list[str]:
         rows = [f.header.tlist_row() for f in self.from_position()]
         self.position = max(0, len(self.files()) - 1)
+        self.at_start = False
         return rows
 
-    def mark(self, count: int, size: int) -> None:
-        """MARK count,size from where the tape stands (numbering goes on from there)."""
+    def mark(self, count: int, size: int, bookkeeping: tuple[int, ...] = MARK_BOOKKEEPING) -> None:
+        """MARK count,size from where the tape stands: count+1 files, numbered on from the
+        file the head is at (from 0 at the start of the tape, after a leader)."""
         tape = self._tape()
         if size < 1 or count < 1:
             raise CassetteError(60, "improper file size")
         files = tape.files()
-        if files and self.position < len(files):
-            at = files[self.position]
-            tape.mark(at.header.number, count + 1, size, at_cell=at.start)
-        else:
-            tape.mark(0, count + 1, size)
+        if self.at_start or not files and not any(c & 0x1FF == FILE_MARK for c in tape.cells):
+            tape.mark(0, count + 1, size, bookkeeping=bookkeeping)
             self.position = 0
+        elif files and self.position < len(files):
+            at = files[self.position]
+            tape.mark(at.header.number, count + 1, size, at_cell=at.start, bookkeeping=bookkeeping)
+        else:
+            first = next(i for i, c in enumerate(tape.cells) if c & 0x1FF == FILE_MARK) if not files \
+                else files[-1].start
+            number = files[-1].header.number if files else 0
+            tape.mark(number, count + 1, size, at_cell=first, bookkeeping=bookkeeping)
+            self.position = len(files) - 1 if files else 0
+        self.at_start = False
         self.changed = True
 
     def read(self, number: int, wanted_type: int | tuple[int, ...]) -> TapeFile:
+        """The file's words; the head ends past it."""
         f = self.find(number)
+        self.position += 1
+        if f.damaged:
+            raise CassetteError(59, f"file {number}: its checksum is wrong")
         types = wanted_type if isinstance(wanted_type, tuple) else (wanted_type,)
         if f.header.type not in types:
             raise CassetteError(56 if f.header.type == NULL_FILE else 62,
@@ -298,7 +327,9 @@ class CassetteDrive:
 
     def write(self, number: int, file_type: int, words: list[int], first_line: int = 0,
               last_line: int = 0, secure: int = 0) -> None:
+        """Store words as file n (ERROR 60 if they do not fit); the head ends past it."""
         f = self.find(number)
+        self.position += 1
         if len(words) > f.header.size:
             raise CassetteError(60, f"file {number} holds {f.header.size} words, {len(words)} needed")
         header = FileHeader(number, len(words), file_type, f.header.size, first_line, last_line,

@@ -45,6 +45,8 @@ class EntryError:
 class Program:
     lines: dict[int, ast.Line] = field(default_factory=dict)
     entry_errors: list[EntryError] = field(default_factory=list)
+    #: lines SECURE has made unlistable (LIST shows their number and ``*``)
+    secured: set[int] = field(default_factory=set)
 
     def ordered(self) -> list[ast.Line]:
         return [self.lines[n] for n in sorted(self.lines)]
@@ -55,6 +57,10 @@ def parse_program(text: str) -> Program:
     for raw in text.splitlines():
         enter_line(program, raw)
     return program
+
+
+#: SECURE typed (with or without a line number; ``SEC`` is taken as the same command)
+SECURE_COMMANDS = ("SECURE", "SEC")
 
 
 def enter_line(program: Program, raw: str) -> None:
@@ -68,6 +74,9 @@ def enter_line(program: Program, raw: str) -> None:
         return
     if not typed.text:
         program.lines.pop(typed.number, None)
+        return
+    if typed.text in SECURE_COMMANDS:       # a command: done at once, the number ignored
+        program.secured.update(program.lines)
         return
     try:
         statement = parse_statement(typed.text)

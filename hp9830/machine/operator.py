@@ -89,7 +89,11 @@ class OperatorPanel:
     def restart(self) -> int:
         """RUN: the program is compiled again, variables are cleared, RND starts over."""
         self.arith.rnd_state = RND_SEED
-        self.load()
+        try:
+            self.load()
+        except BasicError as err:           # RUN's pass over the program found an error
+            self.display.show(err.message())
+            return None
         return 0
 
     def command(self, text: str, halt: Halt) -> Optional[int]:
@@ -103,6 +107,9 @@ class OperatorPanel:
             return self.restart()
         if typed.startswith("CONT"):
             return self.cont(halt, typed[4:])
+        if typed in ("SECURE", "SEC"):
+            self.program.secured.update(self.program.lines)
+            return None
         if typed == "SCRATCH":
             self.program.lines.clear()
             self.lines = []
@@ -146,6 +153,9 @@ class OperatorPanel:
             self.display.show("")
 
     def list_program(self) -> None:
-        for text in [""] + [list_line(line) for line in self.program.ordered()] + [""]:
+        secured = getattr(self.program, "secured", set())
+        listed = [f"{line.number} *" if line.number in secured else list_line(line)
+                  for line in self.program.ordered()]
+        for text in [""] + listed + [""]:
             self.printer.print_line(text, echo=False)     # the display stays blank during LIST
         self.display.show(str(free_words_after_run(self)))

@@ -251,6 +251,16 @@ def split_lines(words: list[int]) -> list[StoredLine]:
 
 def decode_line(line: StoredLine) -> str:
     """A stored line -> its text (line number, blank, statement) as the entry would take it."""
+    try:
+        return _decode_line(line)
+    except ProgramWordsError as err:
+        text = str(err)
+        raise ProgramWordsError(text if text.startswith("line ") else f"line {line.number}: {text}") from None
+    except IndexError:
+        raise ProgramWordsError(f"line {line.number}: the line ends inside an operand") from None
+
+
+def _decode_line(line: StoredLine) -> str:
     words = line.words
     code = words[1] >> 8
     rest = words[2:]
@@ -312,12 +322,12 @@ def decode_expression(words: list[int], number: int, rom: int = MAINFRAME) -> st
             form = operand & 0x1F
             if form == 0x1F:
                 rom = split(words[i])[1] if i < len(words) else MAINFRAME
-                i += 1
                 name = FUNCTION_NAMES.get((operand, rom))
                 if name is None:
                     raise ProgramWordsError(f"line {number}: unknown function {operand:#05x} of ROM {rom}")
                 out.append(name)
-                continue
+                first = True                     # the next word names the ROM; an operand
+                continue                         # in it is the argument without parentheses
             if form in (INTEGER, LINE_NUMBER):
                 out.append(("-" if operand & SIGN_BIT else "") + str(words[i]))
                 i += 1
@@ -647,6 +657,15 @@ def _string_variable_outside_functions(tokens: list[tuple[str, str]]) -> bool:
 
 def encode_line(number: int, statement: str) -> list[int]:
     """A line as LIST shows it (the line number apart) -> its stored words."""
+    try:
+        return _encode_line(number, statement)
+    except (ValueError, KeyError, IndexError, StopIteration) as err:
+        if isinstance(err, ProgramWordsError):
+            raise
+        raise ProgramWordsError(f"line {number}: {statement!r} cannot be stored") from None
+
+
+def _encode_line(number: int, statement: str) -> list[int]:
     statement = statement.strip()
     keyword, rest = statement_keyword(statement)
     if keyword == "REM":

@@ -213,7 +213,11 @@ class Machine(OperatorPanel, DeviceStatements):
         """Press RUN, then answer every wait from the keyboard script."""
         self.display.show("RUN")
         self.display.show("")
-        self.load()
+        try:
+            self.load()
+        except BasicError as err:           # RUN's pass over the program found an error
+            self.display.show(err.message())
+            return self.attend(Halt("error", 0, None, err))
         return self.attend(self.execute(0))
 
     def attend(self, halt: Halt | None = None) -> Halt:

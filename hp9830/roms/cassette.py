@@ -52,8 +52,13 @@ def load_program_words(words: list[int]):
 
 
 def compile_cassette(comp, index: int, st: CassetteStatement) -> Callable[[], None]:
+    """RUN's pass over the program: an array named by STORE DATA / LOAD DATA must be
+    dimensioned (ERROR 38, before the program starts)."""
     m = comp.m
     args = [comp.x.number(a) if not isinstance(a, str) else a for a in st.args]
+    if st.kind == "DATA" and index >= 0 and any(name not in m.arrays for name in st.arrays):
+        if comp is not None and getattr(comp, "keyboard", False) is False and _in_program(m, st):
+            raise BasicError(38)
 
     def run() -> None:
         try:
@@ -63,6 +68,10 @@ def compile_cassette(comp, index: int, st: CassetteStatement) -> Callable[[], No
         except pw.ProgramWordsError:
             raise BasicError(56) from None
     return run
+
+
+def _in_program(m, st) -> bool:
+    return any(line.statement is st for line in m.program.lines.values())
 
 
 def execute(m, st: CassetteStatement, args) -> None:
@@ -82,26 +91,25 @@ def execute(m, st: CassetteStatement, args) -> None:
     elif kw == "STORE" and kind == "DATA":
         n = number()
         d.write(n, tape.DATA_FILE, data_words(m, st.arrays))
-        d.position += 1
     elif kw == "LOAD" and kind == "DATA":
         n = number()
         f = d.read(n, tape.DATA_FILE)
         put_data(m, st.arrays, f.words)
-        d.position += 1
     elif kw == "STORE" and not kind:
         n = number()
         words = program_file_words(m.program)
         lines = m.program.ordered()
         d.write(n, tape.PROGRAM_FILE, words, lines[0].number if lines else 0,
                 lines[-1].number if lines else 0)
-        d.position += 1
     elif kw in ("LOAD", "LINK", "MERGE") and not kind:
         n = number()
         f = d.read(n, tape.PROGRAM_FILE)
-        d.position += 1
         loaded = load_program_words(f.words)
         if kw == "LOAD":
             m.program.lines.clear()
+            m.scalars.clear()
+            m.arrays.clear()
+            m.strings.clear()
         m.program.lines.update(loaded.lines)
         m.program_replaced = True
     else:
