@@ -70,10 +70,12 @@ def test_a_person_at_the_machine(terminal: Terminal, tmp_path: Path) -> None:
     assert first > 0
     t.enter("CONT")
     t.wait_for(lambda t: t.status().startswith("running"), "the loop going on")
-    t.pump(0.3)
+    # while the program runs the keyboard takes only STOP: the line waits on the input line
+    t.enter("PRINT X")
+    t.wait_for(lambda t: "waits for the program" in t.status(), "the locked keyboard")
     t.ctrl("c")
     t.wait_ready()
-    t.enter("PRINT X")
+    t.enter("")                                          # Enter again: now it is taken
     t.wait_for(lambda t: t.paper()[-1] != str(first), "PRINT X again")
     assert last_number(t) > first
 

@@ -38,12 +38,13 @@ def test_session_stop_halts_a_loop_and_the_record_replays(session: Session, tmp_
     for line in ["5 X=0", "10 X=X+1", "20 GOTO 10", "RUN"]:
         session.enter(line)
     deadline = time.monotonic() + 30
-    while session.display != "RUN" or session.waiting is not None:    # busy in the loop
+    while not session.running:                       # busy in the loop
         assert time.monotonic() < deadline, "the loop never ran"
         time.sleep(0.05)
+    assert not session.enter("PRINT 5")              # the keyboard takes only STOP now
     session.stop()
     assert session.wait_idle()
-    session.enter("PRINT X")
+    assert session.enter("PRINT X")
     assert session.wait_idle()
     stopped_at = int(session.printer_lines[-1])
     assert stopped_at > 0

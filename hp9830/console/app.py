@@ -97,8 +97,11 @@ class Console:
 
     def _status_text(self):
         waiting = self.session.waiting
-        state = {"halt": "ready", "input": "INPUT: type the answer, Enter",
-                 "letter": "LETTER mode", None: "running (Ctrl-C is STOP)"}[waiting]
+        if waiting is None:
+            state = "running (Ctrl-C is STOP)" if self.session.running else "busy"
+        else:
+            state = {"halt": "ready", "input": "INPUT: type the answer, Enter",
+                     "letter": "LETTER mode"}[waiting]
         parts = [("class:status", f" {state} ")]
         if self.note:
             parts.append(("class:status", f"· {self.note} "))
@@ -218,6 +221,9 @@ class Console:
 
     def _press(self, key) -> None:
         """EXECUTE or END OF LINE for the line typed, whatever it looks like."""
+        if self.session.running:
+            self.note = "the keyboard waits for the program (Ctrl-C is STOP)"
+            return
         text = self.buffer.text
         self.buffer.append_to_history()
         self.buffer.reset()
@@ -242,8 +248,10 @@ class Console:
             buffer.set_document(Document(line), bypass_readonly=True)
             self.note = f"line {number} fetched: edit it, Enter stores it"
             return True
+        if not self.session.enter(text):
+            self.note = "the keyboard waits for the program (Ctrl-C is STOP)"
+            return True                # the line stays, to be entered when the machine waits
         self.note = ""
-        self.session.enter(text)
         return False
 
     # -- running --------------------------------------------------------------------------------

@@ -82,9 +82,18 @@ class Session:
         """What the machine waits for ("halt", "input", "letter"), or None while busy."""
         return self.keyboard.waiting
 
-    def enter(self, text: str) -> None:
+    @property
+    def running(self) -> bool:
+        """A program is being carried out: the keyboard takes only STOP (and INPUT's
+        answer, LETTER's keys), as on the machine."""
+        return self.machine.running and self.waiting not in ("input", "letter")
+
+    def enter(self, text: str) -> bool:
         """Enter at the terminal: an INPUT answer while INPUT waits; otherwise END OF LINE
-        for a numbered program line, EXECUTE for anything else."""
+        for a numbered program line, EXECUTE for anything else.  False (and nothing is
+        pressed) while a program runs."""
+        if self.running:
+            return False
         if self.waiting == "input":
             self.keyboard.press(Action("value", text))
         elif self.waiting == "letter":
@@ -93,16 +102,23 @@ class Session:
             self.end_of_line(text)
         else:
             self.execute(text)
+        return True
 
-    def execute(self, text: str) -> None:
-        self.keyboard.press(Action("type", text))
+    def execute(self, text: str) -> bool:
+        return self._press(Action("type", text))
 
-    def end_of_line(self, text: str) -> None:
-        self.keyboard.press(Action("line", text))
+    def end_of_line(self, text: str) -> bool:
+        return self._press(Action("line", text))
 
-    def key(self, *keys: str) -> None:
+    def key(self, *keys: str) -> bool:
         """Single keys: RUN, CONT, STEP, and in LETTER mode EXECUTE, SPACE and the arrows."""
-        self.keyboard.press(Action("keys", keys=tuple(keys)))
+        return self._press(Action("keys", keys=tuple(keys)))
+
+    def _press(self, action: Action) -> bool:
+        if self.running:
+            return False
+        self.keyboard.press(action)
+        return True
 
     def chars(self, text: str) -> None:
         """Keys pressed without EXECUTE (LETTER mode draws each one)."""

@@ -68,6 +68,7 @@ class Machine(OperatorPanel, DeviceStatements):
         self.data_pointer = 0
         self.steps = 0
         self.single_step = False
+        self.running = False                # a program is being carried out (INPUT included)
         self.final_error: BasicError | None = None
         self.lines: list[ast.Line] = []
         self.ops: list = []
@@ -160,6 +161,7 @@ class Machine(OperatorPanel, DeviceStatements):
         if single:
             limit = min(limit, steps + 1)
         stop_pressed = self.keyboard.stop_pressed   # asked every 256 statements
+        self.running = True
         try:
             while pc < count:
                 steps += 1
@@ -203,6 +205,7 @@ class Machine(OperatorPanel, DeviceStatements):
             raise
         finally:
             self.steps = steps
+            self.running = False
         if lines and not isinstance(lines[-1].statement, ast.End):
             err = BasicError(50, lines[-1].number)
             self.display.show(err.message())
