@@ -8,7 +8,6 @@ from decimal import Decimal
 import pytest
 from PIL import Image
 
-from hp9830.devices.lettering import load_font
 from hp9830.devices.plotter import Plotter9862A
 from hp9830.machine.errors import BasicError
 
@@ -105,52 +104,51 @@ def test_reversed_scale_runs_the_other_way():
     assert p.moves == [[0, 0, 0]]
 
 
-def test_label_semicolon_continues_the_line_and_returns_to_its_start():
+def at(x: int, y: int) -> Plotter9862A:
+    """A plotter whose pen is up at plotter units (x, y) (SCALE 0,9999,0,9999)."""
     p = Plotter9862A()
+    p.scale(0, 9999, 0, 9999)
+    p.plot(x, y, 1)
+    return p
+
+
+def test_label_semicolon_continues_the_line_and_returns_to_its_start():
+    p = at(1000, 1000)
     p.label("A", open_=True)
     p.label("B")
-    assert p.moves[-1] == [0, -256, 0]      # back 2 spaces; the B ends 1 unit low
+    assert p.moves[-1] == [1000, 1000 - 256, 0]      # back 2 spaces; the B ends 1 unit low
 
 
 def test_label_newline_character_starts_a_new_line():
-    p = Plotter9862A()
+    p = at(1000, 1000)
     p.label("A\nB")
     ys = {m[1] for m in p.moves if m[2] == 1}
-    assert min(ys) < -200 and max(ys) == 153
+    assert min(ys) < 1000 - 200 and max(ys) == 1000 + 153
 
 
-def test_lower_case_draws_the_upper_case_glyph():
-    a, b = Plotter9862A(), Plotter9862A()
-    a.label("abc")
-    b.label("ABC")
-    assert a.moves == b.moves
-
-
-def test_font_has_every_code_of_the_card():
-    font = load_font()
-    assert sorted(font) == list(range(32, 128))
-    assert all(font[c] for c in range(33, 128))
-    doc = json.loads((__import__("hp9830.devices.lettering", fromlist=["x"]).FONT_PATH).read_text())
-    sources = [v.get("source", "") for v in doc["chars"].values()]
-    assert any(s.startswith("recorded") for s in sources)
-    assert any(s.startswith("from the card, not recorded") for s in sources)
+def test_relative_moves_stop_at_the_lower_and_left_edges():
+    p = at(100, 100)
+    p.label("A")                      # CR LF goes 255 down: the pen stops at y = 0
+    assert p.moves[-1] == [100, 0, 0]
+    p.cplot(-2, 0)
+    assert p.moves[-1] == [0, 0, 0]
 
 
 def test_rotated_label_runs_upwards_in_radians():
-    p = Plotter9862A()
+    p = at(5000, 5000)
     p.label_params(2, 2, math.pi / 2, 1)
     p.label("I")
     xs = [m[0] for m in p.moves]
     ys = [m[1] for m in p.moves]
-    assert max(ys) > 150 and min(xs) < -150
+    assert max(ys) > 5150 and min(xs) < 4850
 
 
 def test_letter_keys_and_arrows():
-    p = Plotter9862A()
+    p = at(1000, 1000)
     p.letter_begin()
     for key in ["A", "RIGHT", "UP", "LEFT", "DOWN", "SPACE", "EXECUTE", "STOP"]:
         p.letter_key(key)
-    assert p.moves[-1][:2] == [0, -255]
+    assert p.moves[-1][:2] == [1000, 1000 - 255]
     assert not p.lettering
 
 

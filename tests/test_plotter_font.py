@@ -1,91 +1,100 @@
-"""The 11271B stroke font (font.json): coverage, cell, recorded glyphs, LABEL of the table."""
+"""The 11271B stroke table (font.txt): coverage, provenance, and the firmware run it was read from."""
 from __future__ import annotations
 
-import hashlib
 import json
+from pathlib import Path
 
 import pytest
 
-import hp9830
 from hp9830.devices.lettering import FONT_PATH, CharacterCell, glyph_moves, load_font
 
-CHARS = json.loads(FONT_PATH.read_text())["chars"]
-RECORDED = {int(k): e["strokes"] for k, e in CHARS.items()
-            if e.get("source", "").startswith("recorded")}
-
-#: sha256 of the recorded glyphs' strokes (json, sorted keys) as read from the firmware
-RECORDED_SHA256 = "b852ccad37fcfe97c74310f73ca7db1d6dfcb7007dd0e2a9b3903aa5df41ebc5"
-RECORDED_CODES = [32, 46, 48, 49, 50, 51, 52, 53, 65, 66, 67, 68, 69, 70, 71,
-                  76, 77, 80, 83, 84, 85, 88]
+FIRMWARE = Path(__file__).parent / "plotter_firmware"
+ROWS = [" !#$%&'()*+,-./0", "123456789:;<=>?@", "ABCDEFGHIJKLMNOP", "QRSTUVWXYZ[\\]^_`",
+        "abcdefghijklmnop", "qrstuvwxyz{|}~"]
 
 
-def recorded_cell() -> tuple[float, float, float, float]:
-    """x0, x1, y0, y1 the recorded glyphs' points span: the character cell."""
-    pts = [p for strokes in RECORDED.values() for s in strokes for p in s]
-    xs, ys = [p[0] for p in pts], [p[1] for p in pts]
-    return min(xs), max(xs), min(ys), max(ys)
+def table_rows() -> dict[int, list[str]]:
+    rows = {}
+    for line in FONT_PATH.read_text(encoding="utf-8").splitlines():
+        if line.strip() and not line.startswith("#"):
+            rows[int(line.split()[0])] = line.split()
+    return rows
 
 
-def test_every_code_32_to_127_has_a_glyph():
+def test_every_code_32_to_127_has_one_row_with_its_firmware_run():
+    rows = table_rows()
+    assert sorted(rows) == list(range(32, 128))
+    for code, words in rows.items():
+        assert "plot_" in " ".join(words) or code == 127, words
+
+
+def test_codes_96_to_127_draw_the_glyphs_of_64_to_95():
     font = load_font()
-    assert sorted(font) == list(range(32, 128))
-    assert font[32] == []
-    assert all(font[c] for c in range(33, 128))
-    assert all(len(s) >= 1 for c in font for s in font[c])
+    for code in range(96, 128):
+        assert table_rows()[code][2:4] == ["=", str(code - 32)]
+        assert font[code] == font[code - 32]
 
 
-def test_recorded_glyphs_are_unchanged():
-    assert sorted(RECORDED) == RECORDED_CODES
-    digest = hashlib.sha256(json.dumps({str(k): v for k, v in RECORDED.items()},
-                                       sort_keys=True).encode()).hexdigest()
-    assert digest == RECORDED_SHA256
+def firmware_commands() -> dict[str, list[str]]:
+    """Each character of plot_font_all as grid commands, read back from the pen moves.
+
+    S = (444, 0) and L = (0, 667) there, so a grid step is 44.4 across and 66.7 up; the
+    positions are summed from the relative moves, then divided by the step.
+    """
+    moves = json.loads((FIRMWARE / "firmware" / "plot_font_all.plot.json").read_text())["moves"]
+    out: dict[str, list[str]] = {}
+    i = 1
+    for row in ROWS:
+        for ch in row:
+            ox, oy = moves[i - 1][:2]
+            cmds: list[str] = []
+            pen = moves[i - 1][2]
+            while True:
+                x, y, p = moves[i]
+                px, py = moves[i - 1][:2]
+                i += 1
+                gx, gy = round((x - ox) / 44.4), round((y - oy) / 66.7)
+                if p != pen and (x, y) == (px, py):        # a pen raise or lower
+                    pen = p
+                    if p == 1:
+                        cmds.append("P")
+                    continue
+                if p == 0 and (gx, gy) == (10, 0):         # on to the next character
+                    break
+                if p == 1 and cmds and cmds[-1] == "P":
+                    cmds[-1] = f"D{gx}{gy}"
+                else:
+                    cmds.append(f"{'D' if p else 'M'}{gx}{gy}")
+            out[ch] = cmds
+        i += 2                                            # CR LF, PLOT to the next row
+    return out
 
 
-def test_recorded_cell_is_the_unit_square():
-    assert recorded_cell() == (0, 1, 0, 1)
-
-
-@pytest.mark.parametrize("code", range(33, 128))
-def test_glyph_stays_inside_the_recorded_cell(code):
-    x0, x1, y0, y1 = recorded_cell()
-    for stroke in load_font()[code]:
-        for x, y in stroke:
-            assert x0 <= x <= x1 and y0 <= y <= y1, (chr(code), x, y)
-
-
-@pytest.mark.parametrize("code", range(96, 128))
-def test_lower_codes_draw_the_upper_case_glyph(code):
-    assert CHARS[str(code)]["same_as"] == code - 32
-    assert load_font()[code] == load_font()[code - 32]
-
-
-@pytest.mark.parametrize("left, right", ["()", "[]", "<>"])
-def test_pairs_the_card_shows_in_the_two_half_cells_mirror(left, right):
+def test_table_is_what_plot_font_all_shows():
     font = load_font()
-    mirrored = [[(1 - x, y) for x, y in s] for s in font[ord(left)]]
-    assert mirrored == font[ord(right)]
-    assert max(x for s in font[ord(left)] for x, _ in s) <= 0.5
+    for ch, cmds in firmware_commands().items():
+        want = [c if c == "P" else c for c in cmds]
+        got = [k if k == "P" else f"{k}{x}{y}" for k, x, y in font[ord(ch)]]
+        assert got == want, ch
 
 
-def test_label_of_the_whole_table_draws_every_stroke_in_the_line():
-    table = "".join(chr(c) for c in range(33, 128) if chr(c) != '"')
-    basic = table.replace("\x7f", "_")       # DEL draws as 95; type it as 95
-    chunks = [basic[i:i + 24] for i in range(0, len(basic), 24)]   # a line holds 80 characters
-    labels = "".join(f'{30 + 10 * n} LABEL (*)"{c}";\n' for n, c in enumerate(chunks))
-    source = f"10 SCALE 0,100,0,100\n20 PLOT 5,90,1\n{labels}90 END\n"
-    result = hp9830.run(source)
-    assert result.exit_code == 0, (result.error, result.entry_errors)
-    moves = result.plot["moves"]
-    font = load_font()
-    codes = [ord(ch) for ch in basic]
-    assert sum(1 for m in moves if m[2] == 1) == sum(len(s) for c in codes for s in font[c])
-    start_x, base_y = moves[0][0], moves[0][1]
-    assert start_x == 500 and base_y == 8999
-    # each move is rounded on its own, so the baseline drifts a unit now and then
-    drift, low = 0, 0
-    for c in codes:
-        drift += sum(dy for _, dy, _ in glyph_moves(c, CharacterCell()))
-        low = min(low, drift)
-    ys = [m[1] for m in moves]
-    assert base_y + low - 1 <= min(ys) and max(ys) <= base_y + 153 + 1   # default height 153
-    assert abs(moves[-1][0] - (start_x + 127 * len(codes))) <= len(codes)
+def test_quote_comes_from_letter_mode():
+    assert "plot_letter_keys" in " ".join(table_rows()[34])
+    assert load_font()[34]
+
+
+@pytest.mark.parametrize("code", range(33, 127))
+def test_glyph_stays_in_its_cell_and_ends_at_the_next_character(code):
+    for kind, x, y in load_font()[code]:
+        assert 0 <= x <= 6 and 0 <= y <= 6
+    cell = CharacterCell(space=(444, 0), line=(0, 667))
+    moves = glyph_moves(code, cell)
+    assert moves[-1][0] == "M"
+    total = (sum(m[1] for m in moves), sum(m[2] for m in moves))
+    assert abs(total[0] - 444) <= 3 and abs(total[1]) <= 3
+
+
+def test_each_move_is_rounded_on_its_own():
+    # 5 steps up of 66.7 are 333.5 -> 334; the "&" of plot_font_all starts so
+    cell = CharacterCell(space=(444, 0), line=(0, 667))
+    assert glyph_moves(ord("&"), cell)[:3] == [("M", 266, 0), ("D", -178, 334), ("D", 44, 67)]

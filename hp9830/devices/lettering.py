@@ -1,81 +1,130 @@
-"""The 11271B ROM's lettering: character cell sizes and the stroke font.
+"""The 11271B ROM's lettering: the character vectors and the stroke font.
 
-The ROM draws each character as pen moves *relative* to the pen's position,
-every move rounded on its own to whole plotter units (half away from zero),
-so the small errors add up along a line exactly as on the real plotter (the
-"B" of the default size ends one unit below where it began).  The font is
-data (``font.json``): strokes in fractions of the character width and height.
+Everything here was read from the pen moves of the genuine firmware (see
+``font.txt`` and ``tests/plotter_firmware``):
 
-Character cell (``CharacterCell``):
+* LABEL (f, h, aspect, angle, distortion) sets up two vectors in whole plotter
+  units, each component rounded on its own (half away from zero):
 
-* height ``H`` = height % of 9999 plotter units, width ``W`` = H / aspect ×
-  distortion; one character space ``S`` = W / 0.6 and one line ``L`` = H / 0.6
-  (card HP11271B_Instructions2: "character = 0.6 × character space").
-* Before any LABEL gives a size the ROM uses a line of 255 and a space of 127
-  units (H = 153, W = 76.2; the oracle's default "A" is 153 high and 76 wide;
-  the card's nominal 1.5 % would be 150).
-* Rotated lettering matches the firmware within one unit: in the 90-rad
-  "UP" of ``plot_label_params`` one half-height move rounds to 223 where the
-  firmware sent 224, so the rest of that label is one unit off.
-* Carriage return goes back n times the rounded, rotated space vector (n =
-  character spaces advanced since the line began), line feed one rounded,
-  rotated line vector (``plot_label_params``: SMALL returns to x+1 as the
-  firmware does, and the CR LF after the 90-rad "UP" is (1119, -371)).
+  - the line ``L`` = (−l·sin θ·d, l·cos θ), l = h % of 9999 / 0.6;
+  - the character space ``S`` = (s·cos θ·d, s·sin θ), s = l / aspect;
+
+  the distortion d stretches the paper's x axis after the rotation
+  (``plot_distortion``: at 30° with d = 0.5 the "A" leans half as far).
+
+  Before any LABEL gives a size they are (127, 0) and (0, 255).
+* A character is drawn on a grid of tenths of these vectors: a grid step
+  (a, b) is the move ((a·Sx + b·Lx)/10, (a·Sy + b·Ly)/10), each move of a glyph
+  sent relative to the one before and rounded on its own, so errors add up
+  along a line as on paper (``plot_font_all``: 4 % high, aspect 1.5 gives
+  S = (444, 0), L = (0, 667); six steps across are 266, five up 334).
+* Carriage return goes back n·S (n = character spaces advanced since the line
+  began), line feed goes by −L.  CPLOT x, y takes x and y in whole tenths
+  (rounded half away from zero) and moves one grid step of that size
+  (``plot_cplot``: CPLOT 0.5,0.25 with L = (0, 500) goes up 150).
 """
 from __future__ import annotations
 
-import json
 import math
+import re
 from dataclasses import dataclass
+from decimal import ROUND_HALF_UP, Decimal, localcontext
 from functools import lru_cache
 from pathlib import Path
 
-FONT_PATH = Path(__file__).with_name("font.json")
+FONT_PATH = Path(__file__).with_name("font.txt")
 
 #: characters the interpreter may hand over in Unicode form -> ROM code
 UNICODE_CODES = {"↑": 94, "├": 95, "⊢": 95}
 
+#: how the display shows codes 92, 94, 95; it has no lower case: 96-127 show as 64-95
+#: (plot_font_all, plot_letter_keys)
+DISPLAY_FORMS = {"\\": "\u2588", "^": "\u2191", "_": "\u22a2"}
 
-def round_unit(v: float) -> int:
+_COMMAND = re.compile(r"^(?:[MD]\d\d|P)$")
+
+
+def round_unit(v: float | Decimal) -> int:
     """Round a plotter distance to whole units, half away from zero."""
-    return int(math.floor(abs(v) + 0.5)) * (1 if v >= 0 else -1)
+    d = Decimal(v) if not isinstance(v, Decimal) else v
+    units = int(abs(d).to_integral_value(rounding=ROUND_HALF_UP))
+    return units if d >= 0 else -units
+
+
+def tenth(q: int) -> int:
+    """An integer number of tenths of a unit, rounded to whole units (half away from zero)."""
+    units = (abs(q) + 5) // 10
+    return units if q >= 0 else -units
+
+
+def _trig(angle: float) -> tuple[Decimal, Decimal]:
+    """cos and sin of the angle (exact for the quarter turns)."""
+    quarter = angle / (math.pi / 2)
+    if abs(quarter - round(quarter)) < 1e-12:
+        return [(Decimal(1), Decimal(0)), (Decimal(0), Decimal(1)),
+                (Decimal(-1), Decimal(0)), (Decimal(0), Decimal(-1))][round(quarter) % 4]
+    return Decimal(repr(math.cos(angle))), Decimal(repr(math.sin(angle)))
 
 
 @dataclass(frozen=True)
 class CharacterCell:
-    """Size and direction of characters, in plotter units and radians."""
+    """The character space and line vectors, in whole plotter units."""
 
-    height: float = 153.0
-    width: float = 76.2
-    space: float = 127.0
-    line: float = 255.0
-    angle: float = 0.0
+    space: tuple[int, int] = (127, 0)
+    line: tuple[int, int] = (0, 255)
 
     @classmethod
-    def from_label(cls, height_pct: float, aspect: float, angle: float,
-                   distortion: float) -> "CharacterCell":
-        """The cell a LABEL (f, height, aspect, angle, distortion) sets up."""
-        h = height_pct * 9999 / 100
-        w = h / aspect * distortion
-        return cls(height=h, width=w, space=w / 0.6, line=h / 0.6, angle=angle)
+    def from_label(cls, height_pct: Decimal, aspect: Decimal, angle: float,
+                   distortion: Decimal) -> "CharacterCell":
+        """The vectors a LABEL (f, height, aspect, angle, distortion) sets up."""
+        with localcontext() as ctx:
+            ctx.prec = 12
+            line = Decimal(height_pct) * 9999 / 100 / Decimal("0.6")
+            space = line / Decimal(aspect)
+            d = Decimal(distortion)
+        c, s = _trig(angle)
+        return cls(space=(round_unit(space * c * d), round_unit(space * s)),
+                   line=(round_unit(-line * s * d), round_unit(line * c)))
 
-    def rotate(self, gx: float, gy: float) -> tuple[int, int]:
-        """A move given along/across the line, rotated onto the paper and rounded."""
-        c, s = math.cos(self.angle), math.sin(self.angle)
-        return round_unit(gx * c - gy * s), round_unit(gx * s + gy * c)
+    def step(self, a: int, b: int) -> tuple[int, int]:
+        """The move for a steps along the line and b up, in tenths of the vectors."""
+        (sx, sy), (lx, ly) = self.space, self.line
+        return tenth(a * sx + b * lx), tenth(a * sy + b * ly)
+
+    def spaces(self, x: Decimal, y: Decimal) -> tuple[int, int]:
+        """x character spaces and y lines (CPLOT): whole tenths of each, then one step."""
+        return self.step(round_unit(Decimal(x) * 10), round_unit(Decimal(y) * 10))
+
+
+Command = tuple[str, int, int]       # ("M" | "D" | "P", x, y) on the 10 x 6 grid
+
+
+def parse_font(text: str) -> dict[int, list[Command]]:
+    """The table of ``font.txt``: code -> commands (aliases resolved)."""
+    raw: dict[int, list[str]] = {}
+    alias: dict[int, int] = {}
+    for line in text.splitlines():
+        if not line.strip() or line.lstrip().startswith("#"):
+            continue
+        words = line.split()
+        code = int(words[0])
+        rest = words[2:]
+        if rest[:1] == ["="]:
+            alias[code] = int(rest[1])
+            continue
+        raw[code] = [w for w in rest[:next((i for i, w in enumerate(rest)
+                                             if not _COMMAND.match(w)), len(rest))]]
+    font = {code: [(w[0], int(w[1]) if len(w) > 1 else 0, int(w[2]) if len(w) > 1 else 0)
+                   for w in words] for code, words in raw.items()}
+    for code, base in alias.items():
+        font[code] = font[base]
+    return font
 
 
 @lru_cache(maxsize=1)
-def load_font() -> dict[int, list[list[tuple[float, float]]]]:
-    """Code -> strokes (each a list of (x, y) in character widths/heights)."""
-    doc = json.loads(FONT_PATH.read_text())
-    raw = doc["chars"]
-    font: dict[int, list[list[tuple[float, float]]]] = {}
-    for key, entry in raw.items():
-        src = raw[str(entry["same_as"])] if "same_as" in entry else entry
-        font[int(key)] = [[(float(x), float(y)) for x, y in stroke]
-                          for stroke in src["strokes"]]
-    return font
+def load_font() -> dict[int, list[Command]]:
+    """Code -> the ROM's stroke commands."""
+    return parse_font(FONT_PATH.read_text(encoding="utf-8"))
 
 
 def char_code(ch: str) -> int | None:
@@ -86,25 +135,30 @@ def char_code(ch: str) -> int | None:
     return code if 32 <= code <= 127 else None
 
 
-def glyph_moves(code: int, cell: CharacterCell) -> list[tuple[int, int, bool | None]]:
-    """Relative pen moves drawing one character and stepping to the next origin.
+def display_form(text: str) -> str:
+    """How the LED display shows text (lower-case codes as their upper-case partners)."""
+    out = []
+    for ch in text:
+        if 96 <= ord(ch) <= 127:
+            ch = chr(ord(ch) - 32)
+        out.append(DISPLAY_FORMS.get(ch, ch))
+    return "".join(out)
 
-    Each entry is (dx, dy, pen): pen ``False`` = a pen-up move, ``True`` = a
-    pen-down move, ``None`` with (0, 0) = lower the pen here.  The pen is up
-    before and after.  Raising is implied before every pen-up move.
+
+def glyph_moves(code: int, cell: CharacterCell) -> list[tuple[str, int, int]]:
+    """The ROM's commands for one character, each with its rounded relative move.
+
+    Entries are ("M", dx, dy) pen-up move, ("D", dx, dy) drawing move, ("P", 0, 0)
+    lower the pen in place; the last entry is the pen-up move to the next
+    character.  The pen is up before and is raised before the last move.
     """
-    strokes = load_font().get(code, [])
-    out: list[tuple[int, int, bool | None]] = []
-    gx = gy = 0.0
-    for stroke in strokes:
-        (x0, y0), rest = stroke[0], stroke[1:]
-        tx, ty = x0 * cell.width, y0 * cell.height
-        out.append((*cell.rotate(tx - gx, ty - gy), False))
-        out.append((0, 0, None))
-        gx, gy = tx, ty
-        for x, y in rest:
-            tx, ty = x * cell.width, y * cell.height
-            out.append((*cell.rotate(tx - gx, ty - gy), True))
-            gx, gy = tx, ty
-    out.append((*cell.rotate(cell.space - gx, -gy), False))
+    out: list[tuple[str, int, int]] = []
+    gx = gy = 0
+    for kind, x, y in load_font().get(code, []):
+        if kind == "P":
+            out.append(("P", 0, 0))
+            continue
+        out.append((kind, *cell.step(x - gx, y - gy)))
+        gx, gy = x, y
+    out.append(("M", *cell.step(10 - gx, -gy)))
     return out

@@ -42,8 +42,13 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
   12-digit decimal (truncated, as the mainframe divides), unit = (u-min)·factor
   rounded half up (``plot_axes_4args``: x=100 of -15..215 gives 4999 because
   the factor is 43.4739130434;
-  ``plot_axes_basic``: x=1 of -1..11 gives 1667).  A PLOT/IPLOT target outside
-  0..9999 is clipped to the edge and the pen is raised around it (``plot_clip``).
+  ``plot_axes_basic``: x=1 of -1..11 gives 1667).
+* Off the paper [``plot_clip``, ``plot_clip_edges``, ``plot_clip_round``,
+  ``plot_iplot_edges`` in tests/plotter_firmware]: a PLOT/IPLOT target below 0
+  or from 10000 up (before rounding) is moved to the edge with the pen up, and
+  the pen is lowered and raised there (a dot), whatever the pen parameter says;
+  the next PLOT starts with the pen up.  A target that only rounds up to 10000
+  is drawn to 9999.  IPLOT goes on from the target, not from the edge.
 * Pen control [card HP11271B_Instructions1, ``plot_pen_rules``]: no parameter =
   lower after the move if up; positive acts before the move, negative after;
   odd raises, even lowers, 0 leaves it.  A pen change is recorded as an entry
@@ -55,11 +60,15 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
   only the tic at the start (``plot_axes_negtic``).  Start point off the paper,
   or |tic| under 1/9999 of the scale range: ERROR 82 [card] (for the tic, after
   the first tic is drawn, as the reference saw).  The end is clipped to the paper.
-* Characters: see ``lettering`` (cell 0.6 of a character space; default space
-  127 × 255 units; size from LABEL stays in force for LABEL, CPLOT, LETTER).
-  Character strokes are relative moves and are recorded as sent, even beyond
-  0..9999 (``plot_label_format`` has moves at x = 10667); the renderer clips
-  them at the paper edge as the mechanism stops there.
+* Characters: see ``lettering`` (space and line vectors in whole units, strokes
+  in tenths of them, each relative move rounded on its own).  The size from
+  LABEL stays in force for LABEL, CPLOT and LETTER.  The carriage return goes
+  back over the characters drawn since the last one, whatever moved the pen in
+  between (an open LABEL line, LETTER keys, CPLOT); LETTER's arrow keys move
+  without counting.  Relative moves are recorded as sent beyond 9999
+  (``plot_label_format`` has moves at x = 10667) but stop at 0 on each axis, as
+  the plotter (GO9800's 9862A, the oracle's recorder) does; the renderer clips
+  the rest at the paper edge.
 * ERROR 81 [card]: height, width (height/aspect·distortion) or a CPLOT move
   over 18.4 % of the area (1839.8 units); an aspect of 0 counts as too wide.
 * Not established (choices made here): OFFSET also shifts the axes' crossing,
@@ -69,6 +78,7 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
 from __future__ import annotations
 
 import json
+import math
 from decimal import ROUND_HALF_UP, Decimal
 from pathlib import Path
 from typing import Any, Union
@@ -109,6 +119,10 @@ class AxisScale:
         self.lo, self.hi = lo, hi
         self.factor = TRUNCATE.divide(Decimal(FULL_SCALE), TRUNCATE.subtract(hi, lo))
 
+    def exact(self, u: Decimal) -> Decimal:
+        """Plotter units for user value ``u`` before rounding."""
+        return TRUNCATE.multiply(TRUNCATE.subtract(u, self.lo), self.factor)
+
     def units(self, u: Decimal) -> int:
         """Plotter unit for user value ``u`` (not clipped)."""
         v = TRUNCATE.multiply(TRUNCATE.subtract(u, self.lo), self.factor)
@@ -119,6 +133,21 @@ class AxisScale:
     def user(self, p: int) -> Decimal:
         """User value at plotter unit ``p``."""
         return TRUNCATE.add(self.lo, TRUNCATE.divide(Decimal(p), self.factor))
+
+
+def _edge(axis: AxisScale, u: Decimal) -> tuple[int, bool]:
+    """The plotter unit for user value u, and whether it lies off the paper.
+
+    Off the paper means below 0 or from 10000 up before rounding; a value that
+    only rounds up to 10000 is drawn at 9999 (``plot_clip_edges``: x = 100.01 of
+    0..100 is 9999.9999 and is drawn to the edge; -0.01 is off).
+    """
+    v = axis.exact(u)
+    if v < 0:
+        return 0, True
+    if v >= 10000:
+        return FULL_SCALE, True
+    return min(axis.units(u), FULL_SCALE), False
 
 
 def _clip(p: int) -> tuple[int, bool]:
@@ -144,8 +173,7 @@ class Plotter9862A:
         self.ux = Decimal(0)
         self.uy = Decimal(0)
         self.cell = CharacterCell()
-        self._line_spaces = 0
-        self._line_open = False
+        self._line_spaces = 0       # characters since the last carriage return
         self.lettering = False
 
     # ----- recording -------------------------------------------------
@@ -168,7 +196,8 @@ class Plotter9862A:
             self.sheets[-1].append([self.x, self.y, int(down)])
 
     def _move_by(self, dx: int, dy: int) -> None:
-        self._move_to(self.x + dx, self.y + dy)
+        """A relative move; the plotter stops at the paper's lower and left edges."""
+        self._move_to(max(0, self.x + dx), max(0, self.y + dy))
 
     def _need_scale(self) -> tuple[AxisScale, AxisScale]:
         if self.sx is None or self.sy is None:
@@ -206,22 +235,24 @@ class Plotter9862A:
 
     def _goto_user(self, ux: Decimal, uy: Decimal, pen: Number | None) -> None:
         sx, sy = self._need_scale()
-        px, cx = _clip(sx.units(ux))
-        py, cy = _clip(sy.units(uy))
-        clipped = cx or cy
+        (px, cx), (py, cy) = _edge(sx, ux), _edge(sy, uy)
         self.ux, self.uy = ux, uy
+        if cx or cy:
+            # off the paper: the pen code is not used; the pen goes up to the edge and
+            # marks the point there (plot_clip_edges, plot_clip_round, plot_iplot_edges)
+            self._set_pen(False)
+            self._move_to(px, py)
+            self._set_pen(True)
+            self._set_pen(False)
+            return
         code = None if pen is None else int(_dec(pen).to_integral_value(ROUND_HALF_UP))
         if code is not None and code > 0:
             self._set_pen(code % 2 == 0)
-        if clipped:
-            self._set_pen(False)
         self._move_to(px, py)
         if code is None:
             self._set_pen(True)
         elif code < 0:
             self._set_pen(code % 2 == 0)
-        if clipped:
-            self._set_pen(False)
 
     # ----- axes ------------------------------------------------------
     def xaxis(self, y: Number, tic: Number | None = None,
@@ -295,7 +326,7 @@ class Plotter9862A:
         if abs(h) > SIZE_LIMIT_PCT or a == 0 or abs(h / a * d) > SIZE_LIMIT_PCT:
             raise BasicError(81)
         angle = float(0 if angle_rad is None else angle_rad)
-        self.cell = CharacterCell.from_label(float(h), float(a), angle, float(d))
+        self.cell = CharacterCell.from_label(h, a, angle, d)
 
     def label(self, text: str, open_: bool = False) -> None:
         """LABEL list: draw ``text`` from the pen position, then CR LF unless ``open_``.
@@ -306,14 +337,11 @@ class Plotter9862A:
         if not text:
             return
         self._set_pen(False)
-        if not self._line_open:
-            self._line_spaces = 0
         for ch in text:
             if ch == "\n":
                 self._cr_lf()
             else:
                 self._draw_char(ch)
-        self._line_open = open_
         if not open_:
             self._cr_lf()
 
@@ -321,61 +349,55 @@ class Plotter9862A:
         code = char_code(ch)
         if code is None:
             return
-        for dx, dy, down in glyph_moves(code, self.cell):
-            if down is None:
-                self._set_pen(True)
-            else:
-                if not down:
-                    self._set_pen(False)
+        moves = glyph_moves(code, self.cell)
+        for kind, dx, dy in moves[:-1]:
+            self._set_pen(kind != "M")
+            if kind != "P":
                 self._move_by(dx, dy)
         self._set_pen(False)
+        self._move_by(*moves[-1][1:])
         self._line_spaces += 1
 
     def _cr_lf(self) -> None:
         """Carriage return (n rounded spaces back) and line feed (one rounded line)."""
-        sx, sy = self.cell.rotate(self.cell.space, 0.0)
-        lx, ly = self.cell.rotate(0.0, -self.cell.line)
+        (sx, sy), (lx, ly) = self.cell.space, self.cell.line
         n = self._line_spaces
         self._set_pen(False)
-        self._move_by(lx - n * sx, ly - n * sy)
+        self._move_by(-lx - n * sx, -ly - n * sy)
         self._line_spaces = 0
 
     def cplot(self, cx: Number, cy: Number) -> None:
         """CPLOT: raise the pen, move by character spaces and lines."""
-        gx, gy = float(_dec(cx)) * self.cell.space, float(_dec(cy)) * self.cell.line
         # The card's limit (a move "greater than 18.4 % of the plotting area") is applied to
         # one character space / line: the thesis's GRAPH moves CPLOT -7,-0.3 with 2.5 %
         # characters (a 24 % move in all) and the real machine drew those labels.
         limit = float(SIZE_LIMIT_PCT) * FULL_SCALE / 100
-        if (cx and abs(self.cell.space) > limit) or (cy and abs(self.cell.line) > limit):
+        x, y = _dec(cx), _dec(cy)
+        if (x and math.hypot(*self.cell.space) > limit) or (y and math.hypot(*self.cell.line) > limit):
             raise BasicError(81)
         self._set_pen(False)
-        ax, ay = self.cell.rotate(gx, 0.0)
-        bx, by = self.cell.rotate(0.0, gy)
-        self._move_by(ax + bx, ay + by)
+        self._move_by(*self.cell.spaces(x, y))
 
     def letter_begin(self) -> None:
         """LETTER: typewriter mode; each key is drawn at once."""
         self.lettering = True
-        self._line_spaces = 0
-        self._line_open = False
         self._set_pen(False)
 
     def letter_key(self, key: str) -> None:
         """One key in LETTER mode (a character, or EXECUTE/arrows/SPACE/STOP)."""
-        cell = self.cell
-        steps = {"LEFT": (-cell.space, 0.0, -1), "RIGHT": (cell.space, 0.0, 1),
-                 "SPACE": (cell.space, 0.0, 1), "UP": (0.0, cell.line, 0),
-                 "DOWN": (0.0, -cell.line, 0)}
+        (sx, sy), (lx, ly) = self.cell.space, self.cell.line
+        # the arrows move by a space or a line without counting for the carriage return,
+        # which goes back over the characters typed (plot_letter_keys)
+        steps = {"LEFT": (-sx, -sy), "RIGHT": (sx, sy), "UP": (lx, ly), "DOWN": (-lx, -ly)}
         if key == "STOP":
             self.lettering = False
         elif key == "EXECUTE":
             self._cr_lf()
         elif key in steps:
-            gx, gy, n = steps[key]
             self._set_pen(False)
-            self._move_by(*cell.rotate(gx, gy))
-            self._line_spaces += n
+            self._move_by(*steps[key])
+        elif key == "SPACE":
+            self._draw_char(" ")
         else:
             for ch in key:
                 self._draw_char(ch)

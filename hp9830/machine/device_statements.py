@@ -9,6 +9,7 @@ import math
 from decimal import Decimal
 
 from ..devices.keyboard import ScriptError, StopPressed
+from ..devices.lettering import display_form
 from .errors import BasicError
 from .format_spec import format_label, write_lines
 from .formatting import PrintLayout, format_number
@@ -176,10 +177,14 @@ class DeviceStatements:
             for kind, value, _ in items:
                 values.append(value())
             text = format_label(spec, values)
-            ends_open = False
-            self.display.show("")
+            ends_open = False           # a FORMAT LABEL leaves the display as it was
         if text and spec is None:
-            self.display.show(text.split("\n")[-1])
+            # the display shows the line being lettered, an open line (`;`) with what follows
+            line = text.split("\n")[-1]
+            if "\n" not in text:
+                line = getattr(self, "label_open_line", "") + line
+            self.label_open_line = line if ends_open else ""
+            self.display.show(display_form(line))
         p.label(text, open_=ends_open)
 
     def radians(self, angle: Decimal) -> float:
