@@ -36,7 +36,7 @@ def run(source: Path, inputs: Path | None):
 
 
 def test_every_probe_has_firmware_outputs():
-    assert len(PROBES) >= 12
+    assert len(PROBES) >= 15 and THESIS
     for name in PROBES:
         assert (HERE / "firmware" / f"{name}.display.txt").exists(), name
 
@@ -58,6 +58,10 @@ def test_probe_matches_the_firmware(name):
 @pytest.mark.parametrize("name", THESIS)
 def test_thesis_program_draws_what_the_firmware_drew(name):
     program = name.split("_")[0]
-    result = run(PROGRAMS / f"{program}.bas", PROGRAMS / "answers" / f"{name}.txt")
+    answers = HERE / "thesis" / f"{name}.txt"
+    if not answers.exists():
+        answers = PROGRAMS / "answers" / f"{name}.txt"
+    result = run(PROGRAMS / f"{program}.bas", answers)
     want = json.loads((HERE / "thesis" / f"{name}.plot.json").read_text())["moves"]
     assert mismatch(want, result.plot["moves"]) == ""
+    assert result.printer == (HERE / "thesis" / f"{name}.printer.txt").read_text()

@@ -71,9 +71,13 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
   the rest at the paper edge.
 * ERROR 81 [card]: height, width (height/aspect·distortion) or a CPLOT move
   over 18.4 % of the area (1839.8 units); an aspect of 0 counts as too wide.
-* Not established (choices made here): OFFSET also shifts the axes' crossing,
-  start and end (defaults stay xmin..xmax); IPLOT is relative to the last
-  PLOT/IPLOT target; SCALE with min = max is ERROR 103 (the ROM's 9999/0).
+* OFFSET also shifts the axes' crossing, start and end, the default start and
+  end (xmin..xmax) too; the end is then limited to the paper
+  (``plot_scale_offset``: after OFFSET 20,20, XAXIS 0,10 runs from 2000 to 9999).
+* IPLOT is relative to the last PLOT/IPLOT target, even one off the paper, not
+  to where a LABEL or CPLOT left the pen (``plot_iplot_edges``).
+* Not established (a choice made here): SCALE with min = max is ERROR 103 (the
+  ROM's 9999/0).
 """
 from __future__ import annotations
 
@@ -271,8 +275,8 @@ class Plotter9862A:
         along, across = (sx, sy) if horizontal else (sy, sx)
         o_along, o_across = (self.ox, self.oy) if horizontal else (self.oy, self.ox)
         c = TRUNCATE.add(_dec(cross), o_across)
-        a0 = along.lo if start is None else TRUNCATE.add(_dec(start), o_along)
-        a1 = along.hi if end is None else TRUNCATE.add(_dec(end), o_along)
+        a0 = TRUNCATE.add(along.lo if start is None else _dec(start), o_along)
+        a1 = TRUNCATE.add(along.hi if end is None else _dec(end), o_along)
         pc, pa0 = across.units(c), along.units(a0)
         if not (0 <= pc <= FULL_SCALE and 0 <= pa0 <= FULL_SCALE):
             raise BasicError(82)

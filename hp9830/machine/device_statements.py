@@ -180,9 +180,11 @@ class DeviceStatements:
             ends_open = False           # a FORMAT LABEL leaves the display as it was
         if text and spec is None:
             # the display shows the line being lettered, an open line (`;`) with what follows
+            # (unless the display has shown something else since: plot_label_count)
             line = text.split("\n")[-1]
-            if "\n" not in text:
-                line = getattr(self, "label_open_line", "") + line
+            before = getattr(self, "label_open_line", "")
+            if "\n" not in text and before and self.display.text == display_form(before)[:32].rstrip():
+                line = before + line
             self.label_open_line = line if ends_open else ""
             self.display.show(display_form(line))
         p.label(text, open_=ends_open)
