@@ -4,14 +4,18 @@ Each is a pure function of Decimal machine values.  A recoverable error (overflo
 underflow, LOG(0), TAN at a pole) raises :class:`Recoverable` with the firmware's
 substitute value; the other errors raise :class:`BasicError`.
 
-The values are computed in wide decimal arithmetic and cut to 12 digits (truncated);
-argument reduction follows the firmware (see the trigonometric functions).
+SQR, EXP, LOG, LGT and the power follow the firmware's own register algorithms
+(:mod:`.roots`, :mod:`.logarithms`).  The trigonometric functions are still computed in
+wide decimal arithmetic and cut to 12 digits (truncated), after the firmware's argument
+reduction.
 """
 from __future__ import annotations
 
 import math
 from decimal import ROUND_HALF_EVEN, Context, Decimal, localcontext
 
+from . import logarithms, roots
+from .arithmetic import div, mul
 from .errors import BasicError
 from .value import HUGE, MAX_EXPONENT, MIN_EXPONENT, ONE, PI, ROUND, TRUNCATE, ZERO
 
@@ -49,6 +53,8 @@ def in_range(exact: Decimal) -> Decimal:
 
 
 def power(a: Decimal, b: Decimal) -> Decimal:
+    """A↑B: repeated products for a whole B, 0 < |B| < 32768 (the reciprocal of the product
+    for a negative B), else EXP(B*LOG(ABS(A)))."""
     if a == 0:
         if b == 0:
             raise BasicError(53)
@@ -58,36 +64,42 @@ def power(a: Decimal, b: Decimal) -> Decimal:
     integral = b == b.to_integral_value()
     if a < 0 and not integral:
         raise BasicError(54)
+    if integral and 1 <= abs(b) <= logarithms.POWER_BY_PRODUCTS:
+        product = ranged(logarithms.whole_power(a, int(abs(b))))
+        return product if b > 0 else ranged(div(ONE, product))
     negative = a < 0 and integral and int(b) % 2 == 1
-    # decide overflow/underflow on the magnitude first: the exact power may be huge
-    magnitude = float(b) * math.log10(abs(float(a)))
-    if magnitude > 100:
-        raise Recoverable(100, huge(negative))
-    if magnitude < -101:
+    try:
+        result = exp(mul(b, logarithms.natural_log(abs(a))))
+    except Recoverable as r:
+        raise Recoverable(r.code, -r.value if negative else r.value) from None
+    return -result if negative else result
+
+
+def ranged(v: Decimal) -> Decimal:
+    """A 12-digit result brought into the exponent range, overflow and underflow recovered."""
+    if not v:
+        return ZERO
+    exp = v.adjusted()
+    if exp > MAX_EXPONENT:
+        raise Recoverable(100, huge(v < 0))
+    if exp < MIN_EXPONENT:
         raise Recoverable(101, ZERO)
-    with localcontext(WIDE) as ctx:
-        ctx.prec = 40
-        ctx.Emax, ctx.Emin = 9999, -9999
-        if integral and abs(b) <= 1000:
-            exact = ctx.power(a, int(b))
-        else:
-            mag = ctx.exp(ctx.multiply(b, ctx.ln(abs(a))))
-            exact = -mag if negative else mag
-    return in_range(exact)
+    return v
 
 
 def sqr(x: Decimal) -> Decimal:
     if x < 0:
         raise BasicError(52)
-    return in_range(WIDE.sqrt(x)) if x else ZERO
+    return roots.square_root(x) if x else ZERO
 
 
 def exp(x: Decimal) -> Decimal:
-    if x > 231:
+    if x > 1000:
         raise Recoverable(100, HUGE)
-    if x < -231:
+    if x < -1000:
         raise Recoverable(101, ZERO)
-    return in_range(WIDE.exp(x))
+    mantissa, tens = logarithms.exponential(x)
+    return ranged(mantissa.scaleb(tens))
 
 
 def log(x: Decimal) -> Decimal:
@@ -95,7 +107,7 @@ def log(x: Decimal) -> Decimal:
         raise BasicError(51)
     if x == 0:
         raise Recoverable(102, -HUGE)
-    return in_range(WIDE.ln(x))
+    return logarithms.natural_log(x)
 
 
 def lgt(x: Decimal) -> Decimal:
@@ -103,7 +115,7 @@ def lgt(x: Decimal) -> Decimal:
         raise BasicError(51)
     if x == 0:
         raise Recoverable(102, -HUGE)
-    return in_range(WIDE.log10(x))
+    return logarithms.common_log(x)
 
 
 # -- trigonometry ----------------------------------------------------------------------

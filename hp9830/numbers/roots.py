@@ -1,0 +1,63 @@
+"""SQR as the firmware computes it: the digit-by-digit square root in 12-digit registers.
+
+The ROM routine is the "times five" method of HP's calculators.  The radicand's mantissa
+times five, shifted right one digit (odd exponent) or two (even exponent) and rounded on
+the last digit shifted out, is the remainder register R.  The root is built in a second
+register as digits followed by a marker 5; for each root digit the routine subtracts
+``root digits, counting digit, 5`` from R while that leaves R positive, counting up, then
+shifts R left one digit and moves the 5 one place right.  A remainder that becomes exactly
+zero ends the root at once (so exact squares come out exact).
+
+The root register has 12 digits, the first one zero, and the last two root digits lie
+beyond it: while they are found the subtrahend loses its 5 and then its counting digit,
+so the 11th and 12th digits of a long root are only approximately right
+(SQR(1.0003913919E-26) = 1.00019567685E-13 where the true root is 1.000195676...E-13
+...7684...).  The first ten digits are those of the exact integer square root, found
+here with ``math.isqrt``; the last two are computed as the registers do.
+"""
+from __future__ import annotations
+
+from decimal import Decimal
+from math import isqrt
+
+from .registers import FULL, parts, value
+
+
+def square_root(x: Decimal) -> Decimal:
+    """SQR(x) for x > 0, as the firmware's digits come out."""
+    _, m, e = parts(x)
+    shift = 2 if e % 2 == 0 else 1
+    r0 = (5 * m + 5 * 10 ** (shift - 1)) // 10 ** shift
+    exponent = e // 2
+    # the first ten root digits (register positions 2-11): exact
+    q = isqrt(r0 * 2 * 10 ** 8)
+    r = r0 * 10 ** 10 - 50 * q * q
+    if r == 0:                                  # exact: the routine stopped early
+        if q >= 10 ** 10:
+            return value(False, q * 10, exponent + 1)
+        return value(False, q * 100, exponent)
+    # 11th digit: the marker 5 has left the register
+    c, r, exact = _digit(r, q * 10)
+    if exact:
+        return value(False, (q * 10 + c) * 10, exponent)
+    q = q * 10 + c
+    r = r * 10 % FULL
+    # 12th digit: the counting digit is outside the register as well
+    c, r, exact = _digit(r, q, count_in_register=False)
+    if exact:
+        return value(False, q * 10, exponent)
+    return value(False, q * 10 + c, exponent)
+
+
+def _digit(r: int, base: int, count_in_register: bool = True) -> tuple[int, int, bool]:
+    """One root digit: subtract base (+ the count) from r at most ten times while r stays
+    positive; (digit, remainder, remainder exactly zero)."""
+    c = 0
+    step = 1 if count_in_register else 0
+    x = base
+    while c < 9 and x < r:
+        r -= x
+        c += 1
+        x += step
+    return c, r, x == r
+

@@ -1,0 +1,147 @@
+"""The mainframe functions against the genuine firmware, value by value.
+
+Every expected value below is a firmware output: the ``fn_*`` runs of the third oracle
+corpus and the probes in ``tests/firmware/numbers/`` print each argument beside its
+result with FLOAT 11 (all 12 digits).  The property tests check facts the machine's
+algorithms guarantee.
+"""
+from __future__ import annotations
+
+from decimal import Decimal
+from pathlib import Path
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from hp9830.numbers import functions as F
+
+GOLDEN = Path(__file__).parent / "firmware" / "numbers"
+
+
+def pairs(name: str) -> list[tuple[Decimal, Decimal]]:
+    """(argument, result) lines of a probe that prints ``A, F(A)``."""
+    out = []
+    for line in (GOLDEN / f"{name}.printer.txt").read_text(encoding="utf-8").splitlines():
+        fields = line.split()
+        if len(fields) == 2:
+            out.append((Decimal(fields[0]), Decimal(fields[1])))
+    return out
+
+
+def triples(name: str) -> list[tuple[Decimal, Decimal, Decimal]]:
+    """(A, B, A↑B) of a probe that prints ``A, B`` and then ``A↑B`` on the next line."""
+    lines = [l.split() for l in (GOLDEN / f"{name}.printer.txt").read_text(encoding="utf-8").splitlines()]
+    return [(Decimal(lines[i][0]), Decimal(lines[i][1]), Decimal(lines[i + 1][0]))
+            for i in range(0, len(lines) - 1, 2) if len(lines[i]) == 2 and len(lines[i + 1]) == 1]
+
+
+def value_of(f, *args) -> Decimal:
+    try:
+        return f(*args)
+    except F.Recoverable as r:
+        return r.value
+
+
+CASES = {
+    "sqr": (F.sqr, ["fn_sqr"]),
+    "exp": (F.exp, ["fn_exp", "pr_exp"]),
+    "log": (F.log, ["fn_log"]),
+}
+
+
+@pytest.mark.parametrize("function,probe", [(k, p) for k, (_, ps) in CASES.items() for p in ps])
+def test_function_values(function: str, probe: str) -> None:
+    f = CASES[function][0]
+    cases = pairs(probe)
+    assert len(cases) > 20
+    wrong = [(a, want, value_of(f, a)) for a, want in cases if value_of(f, a) != want]
+    assert not wrong
+
+
+@pytest.mark.parametrize("probe", ["fn_power", "pr_pow"])
+def test_power_values(probe: str) -> None:
+    cases = triples(probe)
+    assert len(cases) > 20
+    wrong = [(a, b, want, value_of(F.power, a, b)) for a, b, want in cases
+             if value_of(F.power, a, b) != want]
+    assert not wrong
+
+
+@pytest.mark.parametrize("x,want", [
+    ("2", "1.41421356237"), ("1.0003913919E-26", "1.00019567685E-13"),
+    ("0.999999999999", "1"), ("9.99999999999E99", "1E50"), ("16", "4")])
+def test_square_root_digits(x: str, want: str) -> None:
+    assert F.sqr(Decimal(x)) == Decimal(want)
+
+
+@pytest.mark.parametrize("f,x,want", [
+    (F.exp, "1", "2.71828182848"), (F.exp, "0.69314718056", "1.99999999994"),
+    (F.log, "10", "2.302585093"), (F.log, "2.71828182848", "1.00000000003"),
+    (F.lgt, "1000", "3")])
+def test_named_values(f, x: str, want: str) -> None:
+    assert f(Decimal(x)) == Decimal(want)
+
+
+def test_recoverable_errors() -> None:
+    with pytest.raises(F.Recoverable) as big:
+        F.exp(Decimal(231))
+    assert (big.value.code, big.value.value) == (100, Decimal("9.99999999999E99"))
+    with pytest.raises(F.Recoverable) as small:
+        F.exp(Decimal(-231))
+    assert (small.value.code, small.value.value) == (101, 0)
+    with pytest.raises(F.Recoverable) as zero:
+        F.log(Decimal(0))
+    assert zero.value.code == 102
+
+
+exponents = st.integers(min_value=-49, max_value=49)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(min_value=10 ** 4, max_value=10 ** 5 - 1), exponents)
+def test_sqr_of_short_exact_squares(m: int, e: int) -> None:
+    """A root of five digits squares to at most ten: five times the radicand loses no
+    digit in the remainder register, so SQR gives the root back exactly.  (With six
+    digits it may not: SQR(1.0000200001) is 1.00001000004 on the machine.)"""
+    root = Decimal(m).scaleb(e - 4)
+    assert F.sqr(root * root) == root
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(min_value=10 ** 5, max_value=10 ** 6 - 2), exponents)
+def test_sqr_monotone_on_exact_squares(m: int, e: int) -> None:
+    a = Decimal(m).scaleb(e - 5)
+    b = Decimal(m + 1).scaleb(e - 5)
+    assert F.sqr(a * a) < F.sqr(b * b)
+
+
+twelve_digits = st.builds(lambda m, e: Decimal(m).scaleb(e - 11),
+                          st.integers(min_value=10 ** 11, max_value=10 ** 12 - 1),
+                          st.integers(min_value=-99, max_value=99))
+
+
+@settings(max_examples=300, deadline=None)
+@given(twelve_digits)
+def test_sqr_within_five_units_of_the_true_root(x: Decimal) -> None:
+    got = F.sqr(x)
+    true = x.sqrt(context=__import__("decimal").Context(prec=30))
+    assert abs(got - true) <= Decimal(5).scaleb(got.adjusted() - 11)
+
+
+@settings(max_examples=200, deadline=None)
+@given(twelve_digits)
+def test_log_of_a_power_of_ten_step(x: Decimal) -> None:
+    """LOG(x*10) - LOG(x) is the machine's LN10 up to the last digits of the sum."""
+    if abs(x.adjusted()) > 90:
+        return
+    step = F.log(x.scaleb(1)) - F.log(x)
+    assert abs(step - Decimal("2.302585093")) < Decimal("1E-9")
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.decimals(min_value=-200, max_value=200, places=8))
+def test_exp_positive_and_monotone(x: Decimal) -> None:
+    y = F.exp(x)
+    assert y > 0
+    assert F.exp(x + 1) > y
