@@ -15,6 +15,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from hp9830.numbers import functions as F
+from hp9830.numbers.arithmetic import div
 
 GOLDEN = Path(__file__).parent / "firmware" / "numbers"
 
@@ -44,9 +45,19 @@ def value_of(f, *args) -> Decimal:
 
 
 CASES = {
-    "sqr": (F.sqr, ["fn_sqr"]),
+    "sqr": (F.sqr, ["fn_sqr", "pr_sqr"]),
     "exp": (F.exp, ["fn_exp", "pr_exp"]),
-    "log": (F.log, ["fn_log"]),
+    "log": (F.log, ["fn_log", "pr_log"]),
+    "lgt": (F.lgt, ["pr_lgt"]),
+}
+ANGLES = {
+    "sin": (F.sin, [("fn_sin_rad", "RAD"), ("fn_sin_deg", "DEG"), ("pr_sin_rad", "RAD"),
+                    ("pr_sin_grad", "GRAD")]),
+    "cos": (F.cos, [("fn_cos_rad", "RAD"), ("fn_cos_deg", "DEG"), ("pr_cos_rad", "RAD"),
+                    ("pr_cos_grad", "GRAD")]),
+    "tan": (F.tan, [("fn_tan_rad", "RAD"), ("fn_tan_deg", "DEG"), ("pr_tan_rad", "RAD"),
+                    ("pr_tan_grad", "GRAD")]),
+    "atn": (F.atn, [("fn_atn_rad", "RAD"), ("pr_atn_deg", "DEG"), ("pr_atn_grad", "GRAD")]),
 }
 
 
@@ -57,6 +68,23 @@ def test_function_values(function: str, probe: str) -> None:
     assert len(cases) > 20
     wrong = [(a, want, value_of(f, a)) for a, want in cases if value_of(f, a) != want]
     assert not wrong
+
+
+@pytest.mark.parametrize("function,probe,unit",
+                         [(k, p, u) for k, (_, ps) in ANGLES.items() for p, u in ps])
+def test_angle_function_values(function: str, probe: str, unit: str) -> None:
+    f = ANGLES[function][0]
+    cases = pairs(probe)
+    assert len(cases) > 20
+    wrong = [(a, want, f(a, unit)) for a, want in cases if f(a, unit) != want]
+    assert not wrong
+
+
+def test_exact_quotients_that_lose_their_last_digit() -> None:
+    """pr_div: a quotient exact at its 13th digit (the first one 0) drops that digit."""
+    cases = triples("pr_div")
+    assert len(cases) == 14
+    assert [(a, b, div(a, b)) for a, b, _ in cases] == cases
 
 
 @pytest.mark.parametrize("probe", ["fn_power", "pr_pow"])
@@ -145,3 +173,18 @@ def test_exp_positive_and_monotone(x: Decimal) -> None:
     y = F.exp(x)
     assert y > 0
     assert F.exp(x + 1) > y
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.decimals(min_value=-1000, max_value=1000, places=6), st.sampled_from(["RAD", "DEG", "GRAD"]))
+def test_sine_and_cosine_within_one(x: Decimal, unit: str) -> None:
+    assert -1 <= F.sin(x, unit) <= 1
+    assert -1 <= F.cos(x, unit) <= 1
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.decimals(min_value=-10 ** 6, max_value=10 ** 6, places=4))
+def test_arctangent_odd_and_bounded(x: Decimal) -> None:
+    a = F.atn(x, "RAD")
+    assert F.atn(-x, "RAD") == -a
+    assert abs(a) <= Decimal("1.5707963268")

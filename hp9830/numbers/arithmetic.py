@@ -15,11 +15,15 @@ no exponent limit (the caller checks the range).
   13th digit when it reaches 10, and truncated to 12 digits when it is below 10:
   ``0.0019*272.830048171`` = 0.518377091524, ``4*-0.00879847804489`` = -0.0351939121796.
 * **Quotient.**  Truncated to 12 digits: ``1/3`` = 0.333333333333, ``2/3`` = 0.666666666666.
+  The divide routine forms 13 quotient digits, the first 0 when the dividend's mantissa is
+  the smaller; when the division comes out exact at the 13th digit, that digit is lost
+  while the routine pads its last word: ``1.73205080757/2`` = 0.866025403780.
 """
 from __future__ import annotations
 
 from decimal import ROUND_HALF_DOWN, ROUND_HALF_UP, Context, Decimal
 
+from .registers import parts
 from .value import EXACT, QUANTUM, ROUND, TRUNCATE, ZERO
 
 #: rounding at a given digit, with room for the carry it may cause
@@ -76,7 +80,22 @@ def mul(a: Decimal, b: Decimal) -> Decimal:
 
 def div(a: Decimal, b: Decimal) -> Decimal:
     """a / b, b not zero: the quotient truncated to 12 digits."""
-    return TRUNCATE.divide(a, b) if a else ZERO
+    if not a:
+        return ZERO
+    q = TRUNCATE.divide(a, b)
+    last = q.as_tuple().digits
+    if len(last) == 12 and last[-1]:
+        _, ma, _ = parts(a)
+        _, mb, _ = parts(b)
+        if ma < mb and ma * 10 ** 12 % mb == 0:
+            return _truncate_last(q)
+    return q
+
+
+def _truncate_last(q: Decimal) -> Decimal:
+    """q with its 12th digit set to 0 (the exact quotient that loses its last digit)."""
+    sign, digits, exponent = q.as_tuple()
+    return Decimal((sign, digits[:-1] + (0,), exponent))
 
 
 def compare(a: Decimal, b: Decimal) -> int:

@@ -95,7 +95,7 @@ class ArithmeticUnit:
         return self._call(functions.sin, x, self.angle)
 
     def cos(self, x: Decimal) -> Decimal:
-        return self._call(functions.cos, x, self.angle, self.sub)
+        return self._call(functions.cos, x, self.angle)
 
     def tan(self, x: Decimal) -> Decimal:
         return self._call(functions.tan, x, self.angle)
