@@ -88,7 +88,7 @@ class Console:
             return f"KEY f{self.defining}: "
         if self.fetching:
             return "FETCH "
-        return "? " if self.session.waiting == "input" else "> "
+        return "? " if self.session.mode == "input" else "> "
 
     def _display_text(self):
         typed = self.buffer.text if self.buffer.text and not self.letter_mode() else None
@@ -96,12 +96,12 @@ class Console:
         return [("class:display-frame", " ["), ("class:display", cells), ("class:display-frame", "]")]
 
     def _status_text(self):
-        waiting = self.session.waiting
-        if waiting is None:
+        mode = self.session.mode
+        if mode is None:
             state = "running (Ctrl-C is STOP)" if self.session.running else "busy"
         else:
             state = {"halt": "ready", "input": "INPUT: type the answer, Enter",
-                     "letter": "LETTER mode"}[waiting]
+                     "letter": "LETTER mode"}[mode]
         parts = [("class:status", f" {state} ")]
         if self.note:
             parts.append(("class:status", f"· {self.note} "))
@@ -127,7 +127,7 @@ class Console:
         return [("class:help", text + ("\n" + labels if labels else ""))]
 
     def letter_mode(self) -> bool:
-        return self.session.waiting == "letter"
+        return self.session.mode == "letter"
 
     # -- keys -------------------------------------------------------------------------------
     def _bindings(self) -> KeyBindings:
@@ -138,7 +138,7 @@ class Console:
         @kb.add("c-c")
         def _stop(event) -> None:
             self.fetching, self.defining = False, None
-            if self.session.waiting in ("halt", "input"):
+            if self.session.mode in ("halt", "input"):
                 self.buffer.reset()
             self.session.stop()
 

@@ -28,6 +28,9 @@ class LiveKeyboard(Keyboard):
         self._closed = False
         #: "halt", "input", "letter" while the machine waits for the keyboard, else None
         self.waiting: str | None = None
+        #: what the keys are for: like ``waiting``, but LETTER mode lasts from its first
+        #: wait to its STOP (between two keys the machine is drawing, not waiting)
+        self.mode: str | None = None
         #: the session so far, one keyboard-script line per action
         self.recorded: list[str] = []
 
@@ -40,13 +43,16 @@ class LiveKeyboard(Keyboard):
                 self._stop.clear()
                 if waiting != "halt":      # STOP pressed while running reaches INPUT/LETTER
                     self.recorded.append(script_line(STOP))
+                    self.mode = None
                     return STOP
-            self.waiting = waiting
+            self.waiting = self.mode = waiting
             if self._queue.empty():
                 self._idle.notify_all()
         action = self._queue.get()
         with self._lock:
             self.waiting = None
+            if waiting != "letter" or action in (None, STOP) or action.kind in ("cont", "stop"):
+                self.mode = None
             if action is None:
                 self._closed = True
                 return None

@@ -83,10 +83,16 @@ class Session:
         return self.keyboard.waiting
 
     @property
+    def mode(self) -> str | None:
+        """What the keys are for: "halt", "input", "letter" (from LETTER's first wait to
+        its STOP), None while the machine is busy."""
+        return self.keyboard.mode
+
+    @property
     def running(self) -> bool:
         """A program is being carried out: the keyboard takes only STOP (and INPUT's
         answer, LETTER's keys), as on the machine."""
-        return self.machine.running and self.waiting not in ("input", "letter")
+        return self.machine.running and self.mode not in ("input", "letter")
 
     def enter(self, text: str) -> bool:
         """Enter at the terminal: an INPUT answer while INPUT waits; otherwise END OF LINE
@@ -94,9 +100,7 @@ class Session:
         pressed) while a program runs."""
         if self.running:
             return False
-        if self.waiting == "input":
-            self.keyboard.press(Action("value", text))
-        elif self.waiting == "letter":
+        if self.mode in ("input", "letter"):
             self.keyboard.press(Action("value", text))
         elif is_program_line(text):
             self.end_of_line(text)
