@@ -151,10 +151,12 @@ twelve_digits = st.builds(lambda m, e: Decimal(m).scaleb(e - 11),
 
 @settings(max_examples=300, deadline=None)
 @given(twelve_digits)
-def test_sqr_within_five_units_of_the_true_root(x: Decimal) -> None:
+def test_sqr_within_six_units_of_the_true_root(x: Decimal) -> None:
+    """The last two root digits are found with a truncated subtrahend: the root may be off
+    by a few units of its 12th digit (up to about 5.4 just above a power of ten)."""
     got = F.sqr(x)
     true = x.sqrt(context=__import__("decimal").Context(prec=30))
-    assert abs(got - true) <= Decimal(5).scaleb(got.adjusted() - 11)
+    assert abs(got - true) <= Decimal(6).scaleb(got.adjusted() - 11)
 
 
 @settings(max_examples=200, deadline=None)
