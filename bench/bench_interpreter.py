@@ -1,7 +1,7 @@
 """Interpreter speed: a 200 000-pass loop against the same loop in Python, and cold start.
 
 1. ``10 X=0 / 20 FOR I=1 TO 200000 / 30 X=X+SQR(I)*0.5 / 40 NEXT I / 50 PRINT X`` run
-   by ``hp9830.run`` (entry, compile and run, one run), against the same computation as a
+   by ``hp9830.run`` (start-up subtracted, CPU time), against the same computation as a
    plain Python ``decimal`` loop with a 12-digit context set once.  The interpreter's
    result must equal the machine's arithmetic unit (``hp9830.numbers``) driven directly.
    Target: interpreter <= 3 x the plain loop.
@@ -39,25 +39,30 @@ def loop_program(passes: int) -> str:
 
 
 def interpreter_loop(passes: int) -> tuple[float, str]:
-    """Seconds for one ``hp9830.run`` of the loop, and what it printed."""
-    source = loop_program(passes)
-    start = time.perf_counter()
-    result = hp9830.run(source, max_steps=10 * passes + 100)
-    seconds = time.perf_counter() - start
+    """CPU seconds of the loop inside one ``hp9830.run`` (entry, compile and the machine's
+    start-up subtracted: a one-pass run is timed too), and what it printed."""
+    def timed(n: int) -> tuple[float, object]:
+        start = time.process_time()
+        result = hp9830.run(loop_program(n), max_steps=10 * n + 100)
+        return time.process_time() - start, result
+    timed(1)                                  # imports and the parser, once
+    overhead, _ = timed(1)
+    seconds, result = timed(passes)
     if result.error:
         raise SystemExit(f"the loop program failed: {result.error}")
-    return seconds, result.printer.strip()
+    return max(seconds - overhead, 1e-9), result.printer.strip()
 
 
 def python_loop(passes: int) -> float:
-    """Seconds for the same loop in plain Python ``decimal``, a 12-digit context set once."""
-    decimal.getcontext().prec = 12
-    start = time.perf_counter()
-    x = Decimal(0)
-    half = Decimal("0.5")
-    for i in range(1, passes + 1):
-        x = x + Decimal(i).sqrt() * half
-    return time.perf_counter() - start
+    """CPU seconds for the same loop in plain Python ``decimal``, a 12-digit context set once."""
+    with decimal.localcontext() as ctx:
+        ctx.prec = 12
+        start = time.process_time()
+        x = Decimal(0)
+        half = Decimal("0.5")
+        for i in range(1, passes + 1):
+            x = x + Decimal(i).sqrt() * half
+        return time.process_time() - start
 
 
 def machine_loop(passes: int) -> str:

@@ -11,6 +11,9 @@ from typing import Callable, Optional
 
 from ..language import ast
 from ..numbers.arithmetic import compare
+
+#: below this magnitude integers are exact in 12 digits, and so is their difference
+SMALL_INTEGER = Decimal("1E11")
 from .errors import BasicError
 from .expressions import ExpressionCompiler
 from .formatting import NumberFormat
@@ -105,6 +108,13 @@ class Compiler:
         value = self.x.text(st.value) if is_text else self.x.number(st.value)
         setters = [self.assigner(t) for t in st.targets]
         if len(setters) == 1:
+            target = st.targets[0]
+            if isinstance(target, ast.Var):         # the common X=...: no setter call
+                scalars, name = self.m.scalars, target.name
+
+                def let_var() -> None:
+                    scalars[name] = value()
+                return let_var
             setter = setters[0]
             return lambda: setter(value())
 
@@ -287,7 +297,10 @@ class Compiler:
                     break
             if compare(scalars[name], lim) * (1 if stp >= 0 else -1) > 0:
                 return after + 1
-            frames.append((name, lim, stp, body))
+            start_value = scalars[name]
+            integral = all(v == v.to_integral_value() and -SMALL_INTEGER < v < SMALL_INTEGER
+                           for v in (start_value, lim, stp))
+            frames.append((name, lim, stp, body, integral))
             return None
         return for_loop
 
@@ -298,16 +311,24 @@ class Compiler:
         add = m.arith.add
 
         def next_loop() -> Optional[int]:
-            for k in range(len(frames) - 1, -1, -1):
-                if frames[k][0] == name:
-                    break
+            if frames and frames[-1][0] == name:      # the innermost loop: no search
+                frame = frames[-1]
             else:
-                raise BasicError(48)
-            del frames[k + 1:]
-            _, lim, stp, body = frames[k]
+                for k in range(len(frames) - 1, -1, -1):
+                    if frames[k][0] == name:
+                        break
+                else:
+                    raise BasicError(48)
+                del frames[k + 1:]
+                frame = frames[k]
+            _, lim, stp, body, integral = frame
             value = add(scalars[name], stp)
             scalars[name] = value
-            if compare(value, lim) * (1 if stp >= 0 else -1) > 0:
+            # integers below 1E11 compare exactly as the firmware's subtraction does
+            passed = ((value > lim) if stp >= 0 else (value < lim)) if integral and \
+                -SMALL_INTEGER < value < SMALL_INTEGER else \
+                compare(value, lim) * (1 if stp >= 0 else -1) > 0
+            if passed:
                 frames.pop()
                 return None
             return body

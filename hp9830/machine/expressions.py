@@ -78,6 +78,12 @@ class ExpressionCompiler:
         arithmetic = {"+": a.add, "-": a.sub, "*": a.mul, "/": a.div, "^": a.power}
         if op in arithmetic:
             f = arithmetic[op]
+            if isinstance(node.right, ast.Num):     # a constant operand is not a call
+                constant = node.right.value
+                return lambda: f(left(), constant)
+            if isinstance(node.left, ast.Num):
+                constant = node.left.value
+                return lambda: f(constant, right())
             return lambda: f(left(), right())
         if op == "AND":
             return lambda: ONE if (left() != 0) & (right() != 0) else ZERO

@@ -22,6 +22,7 @@ from .errors import BasicError
 from .formatting import NumberFormat, PrintLayout
 from .matrix import MatrixROM
 from ..numbers import Arithmetic
+from ..numbers.value import working_context
 from .operator import OperatorPanel
 from .state import Halt
 from .storage import NumArray, StrVar
@@ -152,6 +153,11 @@ class Machine(OperatorPanel, DeviceStatements):
 
     # -- the run loop ---------------------------------------------------------------------------
     def execute(self, pc: int) -> Halt:
+        """Run from statement ``pc`` until the machine halts (in the arithmetic unit's context)."""
+        with working_context():
+            return self._execute(pc)
+
+    def _execute(self, pc: int) -> Halt:
         ops, lines, arith = self.ops, self.lines, self.arith
         count = len(ops)
         deadline = time.monotonic() + self.timeout if self.timeout else None

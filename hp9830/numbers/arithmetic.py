@@ -18,23 +18,32 @@ no exponent limit (the caller checks the range).
   The divide routine forms 13 quotient digits, the first 0 when the dividend's mantissa is
   the smaller; when the division comes out exact at the 13th digit, that digit is lost
   while the routine pads its last word: ``1.73205080757/2`` = 0.866025403780.
+
+A result beyond the exponent range raises :class:`Recoverable` with the firmware's
+substitute (ERROR 100 with +-9.99999999999E99, ERROR 101 with 0); a division by zero is
+ERROR 103 with +-9.99999999999E99.
 """
 from __future__ import annotations
 
-from decimal import ROUND_HALF_DOWN, ROUND_HALF_UP, Context, Decimal
+from decimal import ROUND_DOWN, ROUND_HALF_DOWN, ROUND_HALF_UP, Decimal
 
+from .errors import Recoverable
 from .registers import parts
-from .value import EXACT, QUANTUM, ROUND, TRUNCATE, ZERO
+from .value import HUGE, QUANTUM, ZERO
 
-#: rounding at a given digit, with room for the carry it may cause
-_HALF_UP = Context(prec=250, rounding=ROUND_HALF_UP, Emax=999999, Emin=-999999, traps=[])
-_HALF_DOWN = Context(prec=250, rounding=ROUND_HALF_DOWN, Emax=999999, Emin=-999999, traps=[])
-_exact_add = EXACT.add
-_exact_multiply = EXACT.multiply
-_half_up = _HALF_UP.quantize
-_half_down = _HALF_DOWN.quantize
-_truncate = TRUNCATE.plus
-_round = ROUND.plus
+# The operators below run Decimal's own +, * and quantize in the thread's context, which
+# must hold at least 25 digits with no rounding traps: Python's default context (28
+# digits) does, and the machine runs inside ``value.WORKING`` (see ``working_context``).
+
+
+def _out_of_range(value: Decimal) -> Decimal:
+    """``value`` if its exponent is within -99..+99, else the recoverable error."""
+    e = value.adjusted()
+    if e > 99:
+        raise Recoverable(100, -HUGE if value.is_signed() else HUGE)
+    if e < -99 and value:
+        raise Recoverable(101, ZERO)
+    return value
 
 
 def add(a: Decimal, b: Decimal) -> Decimal:
@@ -47,20 +56,26 @@ def add(a: Decimal, b: Decimal) -> Decimal:
     eb = b.adjusted()
     if ea < eb:
         a, b, ea, eb = b, a, eb, ea
+    elif ea == eb:
+        s = a + b
+        if not s:
+            return ZERO
+        if s.adjusted() > ea:
+            s = s.quantize(QUANTUM[ea - 10], ROUND_DOWN)
+            return _out_of_range(s) if ea > 98 else s
+        return _out_of_range(s) if ea < -88 else s
     if ea - eb >= 12:
         return a
-    s = _exact_add(a, b)
-    if not s:
-        return ZERO
+    s = a + b
     if s.adjusted() > ea:
-        return _truncate(s)
-    if ea == eb:
-        return s
-    q = QUANTUM[ea - 11]
-    r = _half_up(s, q) if (a < 0) == (b < 0) else _half_down(s, q)
+        s = s.quantize(QUANTUM[ea - 10], ROUND_DOWN)
+        return _out_of_range(s) if ea > 98 else s
+    r = s.quantize(QUANTUM[ea - 11], ROUND_HALF_UP if a.is_signed() == b.is_signed() else ROUND_HALF_DOWN)
     if not r:
         return ZERO
-    return _truncate(r) if r.adjusted() > ea else r
+    if r.adjusted() > ea:
+        r = r.quantize(QUANTUM[ea - 10], ROUND_DOWN)
+    return _out_of_range(r) if ea > 98 or ea < -88 else r
 
 
 def sub(a: Decimal, b: Decimal) -> Decimal:
@@ -72,30 +87,32 @@ def mul(a: Decimal, b: Decimal) -> Decimal:
     """a * b as the firmware multiplies."""
     if not a or not b:
         return ZERO
-    p = _exact_multiply(a, b)
-    if p.adjusted() > a.adjusted() + b.adjusted():
-        return _round(p)
-    return _truncate(p)
+    p = a * b
+    e = p.adjusted()
+    if e > a.adjusted() + b.adjusted():
+        r = p.quantize(QUANTUM[e - 11], ROUND_HALF_UP)
+        if r.adjusted() > e:
+            r = r.quantize(QUANTUM[e - 10], ROUND_DOWN)
+    else:
+        r = p.quantize(QUANTUM[e - 11], ROUND_DOWN)
+    return _out_of_range(r) if e > 98 or e < -98 else r
 
 
 def div(a: Decimal, b: Decimal) -> Decimal:
-    """a / b, b not zero: the quotient truncated to 12 digits."""
+    """a / b as the firmware divides: the quotient truncated to 12 digits."""
+    if not b:
+        raise Recoverable(103, -HUGE if a.is_signed() != b.is_signed() else HUGE)
     if not a:
         return ZERO
-    q = TRUNCATE.divide(a, b)
-    last = q.as_tuple().digits
-    if len(last) == 12 and last[-1]:
+    q = a / b
+    e = q.adjusted()
+    q = q.quantize(QUANTUM[e - 11], ROUND_DOWN)
+    if q.as_tuple().digits[-1]:
         _, ma, _ = parts(a)
         _, mb, _ = parts(b)
-        if ma < mb and ma * 10 ** 12 % mb == 0:
-            return _truncate_last(q)
-    return q
-
-
-def _truncate_last(q: Decimal) -> Decimal:
-    """q with its 12th digit set to 0 (the exact quotient that loses its last digit)."""
-    sign, digits, exponent = q.as_tuple()
-    return Decimal((sign, digits[:-1] + (0,), exponent))
+        if ma < mb and ma * 10 ** 12 % mb == 0:       # exact at the 13th digit: lost
+            q = q.quantize(QUANTUM[e - 10], ROUND_DOWN)
+    return _out_of_range(q) if e > 98 or e < -98 else q
 
 
 def compare(a: Decimal, b: Decimal) -> int:
@@ -103,5 +120,8 @@ def compare(a: Decimal, b: Decimal) -> int:
     values closer than the larger one's last digit are equal (1 = 0.999999999999)."""
     if a == b:
         return 0
-    d = add(a, -b)
+    try:
+        d = add(a, -b)
+    except Recoverable:             # beyond the range: the difference's sign is plain
+        return 1 if a > b else -1
     return 1 if d > 0 else (-1 if d < 0 else 0)

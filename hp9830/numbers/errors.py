@@ -1,5 +1,7 @@
-"""The exception every unit of the machine raises: an HP 9830A error number."""
+"""The exceptions of the machine: an HP 9830A error number, and a recoverable error."""
 from __future__ import annotations
+
+from decimal import Decimal
 
 
 class BasicError(Exception):
@@ -20,3 +22,12 @@ class BasicError(Exception):
 
     def __str__(self) -> str:
         return self.message()
+
+
+class Recoverable(Exception):
+    """A recoverable error: the statement goes on with ``value``, then the machine halts."""
+
+    def __init__(self, code: int, value: Decimal) -> None:
+        super().__init__(code, value)
+        self.code = code
+        self.value = value

@@ -12,17 +12,8 @@ from decimal import Decimal
 
 from . import logarithms, roots, trigonometry
 from .arithmetic import div, mul
-from .errors import BasicError
+from .errors import BasicError, Recoverable
 from .value import HUGE, MAX_EXPONENT, MIN_EXPONENT, ONE, ZERO
-
-
-class Recoverable(Exception):
-    """A recoverable error: the statement goes on with ``value``, then the machine halts."""
-
-    def __init__(self, code: int, value: Decimal) -> None:
-        super().__init__(code, value)
-        self.code = code
-        self.value = value
 
 
 def huge(negative: bool) -> Decimal:

@@ -11,9 +11,8 @@ from decimal import ROUND_FLOOR, Decimal
 
 from . import functions
 from .arithmetic import add as _add, div as _div, mul as _mul
-from .errors import BasicError
-from .functions import Recoverable, huge
-from .value import MAX_EXPONENT, MIN_EXPONENT, ONE, TRUNCATE, ZERO
+from .errors import BasicError, Recoverable
+from .value import ONE, TRUNCATE, ZERO
 
 #: frac(PI/2): the power-on state of RND
 RND_SEED = Decimal("0.5707963268")
@@ -35,32 +34,30 @@ class ArithmeticUnit:
             self.pending = BasicError(code)
         return value
 
-    def _ranged(self, value: Decimal) -> Decimal:
-        exp = value.adjusted()
-        if exp > MAX_EXPONENT:
-            return self.recover(100, huge(value < 0))
-        if exp < MIN_EXPONENT:
-            return self.recover(101, ZERO) if value else ZERO
-        return value
-
     # -- operators ---------------------------------------------------------------
     def add(self, a: Decimal, b: Decimal) -> Decimal:
-        r = _add(a, b)
-        return r if MIN_EXPONENT <= r.adjusted() <= MAX_EXPONENT or not r else self._ranged(r)
+        try:
+            return _add(a, b)
+        except Recoverable as r:
+            return self.recover(r.code, r.value)
 
     def sub(self, a: Decimal, b: Decimal) -> Decimal:
-        r = _add(a, -b)
-        return r if MIN_EXPONENT <= r.adjusted() <= MAX_EXPONENT or not r else self._ranged(r)
+        try:
+            return _add(a, -b)
+        except Recoverable as r:
+            return self.recover(r.code, r.value)
 
     def mul(self, a: Decimal, b: Decimal) -> Decimal:
-        r = _mul(a, b)
-        return r if MIN_EXPONENT <= r.adjusted() <= MAX_EXPONENT or not r else self._ranged(r)
+        try:
+            return _mul(a, b)
+        except Recoverable as r:
+            return self.recover(r.code, r.value)
 
     def div(self, a: Decimal, b: Decimal) -> Decimal:
-        if not b:
-            return self.recover(103, huge((a < 0) != b.is_signed()))
-        r = _div(a, b)
-        return r if MIN_EXPONENT <= r.adjusted() <= MAX_EXPONENT or not r else self._ranged(r)
+        try:
+            return _div(a, b)
+        except Recoverable as r:
+            return self.recover(r.code, r.value)
 
     @staticmethod
     def neg(a: Decimal) -> Decimal:

@@ -6,7 +6,7 @@ the arithmetic unit uses to cut wider intermediate results back to 12 digits.
 """
 from __future__ import annotations
 
-from decimal import ROUND_DOWN, ROUND_HALF_UP, Context, Decimal
+from decimal import ROUND_DOWN, ROUND_HALF_UP, Context, Decimal, localcontext
 
 DIGITS = 12
 MAX_EXPONENT = 99
@@ -32,3 +32,12 @@ QUANTUM = {k: Decimal(1).scaleb(k) for k in range(-260, 260)}
 def truncate(value: Decimal) -> Decimal:
     """A wider value cut to the machine's 12 digits (towards zero)."""
     return TRUNCATE.plus(value) if value else ZERO
+
+#: the thread context the machine's operators run in: exact for every sum and product
+#: of two values, no traps (the arithmetic unit checks the range itself)
+WORKING = Context(prec=40, rounding=ROUND_DOWN, Emax=999999, Emin=-999999, traps=[])
+
+
+def working_context():
+    """``with working_context():`` -- the context the arithmetic unit's operators need."""
+    return localcontext(WORKING)
