@@ -10,7 +10,8 @@ from decimal import ROUND_HALF_UP, Decimal
 from typing import Callable, Optional
 
 from ..language import ast
-from ..numbers.arithmetic import compare
+from ..numbers.arithmetic import add, compare
+from ..numbers.errors import Recoverable
 
 #: below this magnitude integers are exact in 12 digits, and so is their difference
 SMALL_INTEGER = Decimal("1E11")
@@ -308,7 +309,8 @@ class Compiler:
         m = self.m
         scalars, name = m.scalars, st.var
         frames = m.for_stack
-        add = m.arith.add
+        unit = m.arith
+        last: list[Decimal | None] = [None]      # the value this NEXT stored last
 
         def next_loop() -> Optional[int]:
             if frames and frames[-1][0] == name:      # the innermost loop: no search
@@ -322,12 +324,23 @@ class Compiler:
                 del frames[k + 1:]
                 frame = frames[k]
             _, lim, stp, body, integral = frame
-            value = add(scalars[name], stp)
-            scalars[name] = value
-            # integers below 1E11 compare exactly as the firmware's subtraction does
-            passed = ((value > lim) if stp >= 0 else (value < lim)) if integral and \
-                -SMALL_INTEGER < value < SMALL_INTEGER else \
-                compare(value, lim) * (1 if stp >= 0 else -1) > 0
+            current = scalars[name]
+            if integral and current is last[0]:
+                # an integer loop the body left alone: below 1E11 the firmware's sum and
+                # comparison are exact, so Decimal's own give the same result
+                value = current + stp
+                passed = (value > lim) if stp >= 0 else (value < lim)
+                if not -SMALL_INTEGER < value < SMALL_INTEGER:
+                    value, passed = None, None
+            else:
+                value = passed = None
+            if value is None:
+                try:
+                    value = add(current, stp)
+                except Recoverable as r:
+                    value = unit.recover(r.code, r.value)
+                passed = compare(value, lim) * (1 if stp >= 0 else -1) > 0
+            scalars[name] = last[0] = value
             if passed:
                 frames.pop()
                 return None

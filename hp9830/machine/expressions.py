@@ -13,7 +13,9 @@ from typing import Callable
 from ..language import ast
 from .errors import BasicError
 from ..numbers import ONE, PI, ZERO, leading_constant
+from ..numbers import arithmetic
 from ..numbers.arithmetic import compare
+from ..numbers.errors import Recoverable
 from .storage import subscript
 
 from .state import MachineState
@@ -75,16 +77,11 @@ class ExpressionCompiler:
         left, right = self.number(node.left), self.number(node.right)
         a = self.m.arith
         op = node.op
-        arithmetic = {"+": a.add, "-": a.sub, "*": a.mul, "/": a.div, "^": a.power}
-        if op in arithmetic:
-            f = arithmetic[op]
-            if isinstance(node.right, ast.Num):     # a constant operand is not a call
-                constant = node.right.value
-                return lambda: f(left(), constant)
-            if isinstance(node.left, ast.Num):
-                constant = node.left.value
-                return lambda: f(constant, right())
-            return lambda: f(left(), right())
+        if op in OPERATIONS:
+            return _operation(OPERATIONS[op], op == "-", node, left, right, a.recover)
+        if op == "^":
+            power = a.power
+            return lambda: power(left(), right())
         if op == "AND":
             return lambda: ONE if (left() != 0) & (right() != 0) else ZERO
         if op == "OR":
@@ -146,6 +143,39 @@ class ExpressionCompiler:
             return lambda: compare(left(), right())
         value = self.number(node)
         return lambda: value() != 0
+
+
+#: the operators, computed by the arithmetic unit's own functions (a difference is the
+#: sum with the subtrahend's sign changed)
+OPERATIONS = {"+": arithmetic.add, "-": arithmetic.add, "*": arithmetic.mul, "/": arithmetic.div}
+
+
+def _operation(f, negate_right: bool, node, left: Num, right: Num, recover) -> Num:
+    """One operator as a closure; a recoverable error gives the substitute value and is
+    noted for the statement's end (``recover``)."""
+    if isinstance(node.right, ast.Num):          # a constant operand is not a call
+        constant = -node.right.value if negate_right else node.right.value
+
+        def with_constant() -> Decimal:
+            try:
+                return f(left(), constant)
+            except Recoverable as r:
+                return recover(r.code, r.value)
+        return with_constant
+    if negate_right:
+        def difference() -> Decimal:
+            try:
+                return f(left(), -right())
+            except Recoverable as r:
+                return recover(r.code, r.value)
+        return difference
+
+    def operation() -> Decimal:
+        try:
+            return f(left(), right())
+        except Recoverable as r:
+            return recover(r.code, r.value)
+    return operation
 
 
 #: how each relation reads the firmware's comparison (the sign of the difference)
