@@ -3,6 +3,7 @@ the paper, the function keys, the inline image sequences."""
 from __future__ import annotations
 
 import base64
+import re
 import time
 from pathlib import Path
 
@@ -32,6 +33,9 @@ def test_session_stores_lines_runs_and_answers_input(session: Session) -> None:
     session.enter("3,4")
     assert session.wait_idle()
     assert session.printer_lines == [" 7"] and session.waiting == "halt"
+    assert session.halted() == "END"
+    session.enter("PRINT Q")
+    assert session.wait_idle() and session.display == "ERROR 40"
 
 
 def test_session_stop_halts_a_loop_and_the_record_replays(session: Session, tmp_path: Path) -> None:
@@ -44,6 +48,7 @@ def test_session_stop_halts_a_loop_and_the_record_replays(session: Session, tmp_
     assert not session.enter("PRINT 5")              # the keyboard takes only STOP now
     session.stop()
     assert session.wait_idle()
+    assert re.fullmatch(r"STOP in line (10|20)", session.halted())
     assert session.enter("PRINT X")
     assert session.wait_idle()
     stopped_at = int(session.printer_lines[-1])
@@ -163,3 +168,10 @@ def test_the_package_offers_the_live_machine_without_a_terminal() -> None:
         assert s.wait_idle() and s.display == " 14"
     finally:
         s.switch_off()
+
+
+def test_the_halt_is_told_in_words(session: Session) -> None:
+    for line in ["10 PRINT Q", "20 END", "RUN"]:
+        session.enter(line)
+    assert session.wait_idle()
+    assert session.halted() == "ERROR 40 IN LINE 10" and session.display == "ERROR 40 IN LINE 10"

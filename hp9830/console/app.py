@@ -102,6 +102,9 @@ class Console:
         else:
             state = {"halt": "ready", "input": "INPUT: type the answer, Enter",
                      "letter": "LETTER mode"}[mode]
+            halted = self.session.halted()
+            if halted:
+                state += f" ({halted})"
         parts = [("class:status", f" {state} ")]
         if self.note:
             parts.append(("class:status", f"· {self.note} "))

@@ -139,6 +139,16 @@ class Session:
         line = self.machine.program.lines.get(number)
         return list_line(line).strip() if line is not None else None
 
+    def halted(self) -> str:
+        """Why the machine waits at the keyboard, in words: "STOP in line 40", "END",
+        "ERROR 40 IN LINE 10" ('' at power-on or while it runs)."""
+        halt = self.machine.halt
+        if self.mode != "halt" or halt is None or halt.line is None:
+            return ""
+        if halt.error is not None:
+            return halt.error.message()
+        return f"STOP in line {halt.line}" if halt.kind == "stop" else "END"
+
     # -- what the devices hold ----------------------------------------------------------------
     @property
     def display(self) -> str:

@@ -70,6 +70,7 @@ class Machine(OperatorPanel, DeviceStatements):
         self.steps = 0
         self.single_step = False
         self.running = False                # a program is being carried out (INPUT included)
+        self.halt: Halt | None = None       # the last halt, while the operator has the keyboard
         self.final_error: BasicError | None = None
         self.lines: list[ast.Line] = []
         self.ops: list = []
@@ -235,6 +236,7 @@ class Machine(OperatorPanel, DeviceStatements):
         if halt is None:
             halt = Halt("end", 0)
         while True:
+            self.halt = halt                # why the machine waits (a console shows it)
             resume = self.operator(halt)
             if resume is None:
                 return halt
