@@ -26,38 +26,33 @@ from .registers import FULL, parts, value
 def square_root(x: Decimal) -> Decimal:
     """SQR(x) for x > 0, as the firmware's digits come out."""
     _, m, e = parts(x)
-    shift = 2 if e % 2 == 0 else 1
-    r0 = (5 * m + 5 * 10 ** (shift - 1)) // 10 ** shift
+    if e % 2:
+        r0 = (5 * m + 5) // 10
+    else:
+        r0 = (5 * m + 50) // 100
     exponent = e // 2
     # the first ten root digits (register positions 2-11): exact
-    q = isqrt(r0 * 2 * 10 ** 8)
-    r = r0 * 10 ** 10 - 50 * q * q
+    q = isqrt(r0 * 200000000)
+    r = r0 * 10000000000 - 50 * q * q
     if r == 0:                                  # exact: the routine stopped early
-        if q >= 10 ** 10:
+        if q >= 10000000000:
             return value(False, q * 10, exponent + 1)
         return value(False, q * 100, exponent)
-    # 11th digit: the marker 5 has left the register
-    c, r, exact = _digit(r, q * 10)
-    if exact:
-        return value(False, (q * 10 + c) * 10, exponent)
-    q = q * 10 + c
-    r = r * 10 % FULL
-    # 12th digit: the counting digit is outside the register as well
-    c, r, exact = _digit(r, q, count_in_register=False)
-    if exact:
-        return value(False, q * 10, exponent)
-    return value(False, q * 10 + c, exponent)
-
-
-def _digit(r: int, base: int, count_in_register: bool = True) -> tuple[int, int, bool]:
-    """One root digit: subtract base (+ the count) from r at most ten times while r stays
-    positive; (digit, remainder, remainder exactly zero)."""
+    # 11th digit: the marker 5 has left the register; the subtrahend is q*10 + count
+    x = q * 10
     c = 0
-    step = 1 if count_in_register else 0
-    x = base
     while c < 9 and x < r:
         r -= x
         c += 1
-        x += step
-    return c, r, x == r
-
+        x += 1
+    if x == r:
+        return value(False, x * 10, exponent)
+    r = r * 10 % FULL
+    # 12th digit: the counting digit is outside the register as well: subtrahend x
+    c = 0
+    while c < 9 and x < r:
+        r -= x
+        c += 1
+    if x == r:
+        return value(False, x * 10, exponent)
+    return value(False, x * 10 + c, exponent)
