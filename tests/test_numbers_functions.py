@@ -162,11 +162,12 @@ def test_sqr_within_six_units_of_the_true_root(x: Decimal) -> None:
 @settings(max_examples=200, deadline=None)
 @given(twelve_digits)
 def test_log_of_a_power_of_ten_step(x: Decimal) -> None:
-    """LOG(x*10) - LOG(x) is the machine's LN10 up to the last digits of the sum."""
+    """LOG(x*10) - LOG(x) is the machine's LN10 up to the last digits of the two logs."""
     if abs(x.adjusted()) > 90:
         return
-    step = F.log(x.scaleb(1)) - F.log(x)
-    assert abs(step - Decimal("2.302585093")) < Decimal("1E-9")
+    big, small = F.log(x.scaleb(1)), F.log(x)
+    unit = Decimal(1).scaleb(max(big.adjusted(), small.adjusted()) - 11)
+    assert abs(big - small - Decimal("2.302585093")) <= 3 * unit
 
 
 @settings(max_examples=200, deadline=None)
