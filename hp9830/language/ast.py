@@ -5,7 +5,7 @@ Numeric constants carry their value (a 12-digit Decimal) and the text LIST print
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from decimal import Decimal
 from typing import Optional, Union
 
@@ -316,3 +316,5 @@ Statement = Union[Let, Print, Disp, Write, Format, Input, Read, Data, Restore, D
 class Line:
     number: int
     statement: Statement
+    #: the statement as typed (blank-free): the stored form keeps the digits typed
+    typed: str = field(default="", compare=False)

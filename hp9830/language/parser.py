@@ -83,7 +83,7 @@ def enter_line(program: Program, raw: str) -> None:
     except BasicError as err:
         program.entry_errors.append(EntryError(typed.typed, err.code, typed.number))
         return
-    program.lines[typed.number] = ast.Line(typed.number, statement)
+    program.lines[typed.number] = ast.Line(typed.number, statement, typed.text)
 
 
 def parse_statement(text: str) -> ast.Statement:

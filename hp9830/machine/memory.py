@@ -83,6 +83,7 @@ from collections.abc import Iterable, Sequence
 
 from ..language.keywords import OPERAND_KEYWORDS, STATEMENT_KEYWORDS, longest_first
 from ..language.listing import list_line
+from .program_words import ProgramWordsError, encode_line
 
 LINE_HEADER_WORDS = 2
 STRING_LITERAL_HEADER_WORDS = 1
@@ -201,8 +202,18 @@ def line_words(listed_line: str) -> int:
 
 
 def program_words(listing_lines: Iterable[str]) -> int:
-    """Words the stored program occupies, from the LIST text of each line."""
+    """Words the stored program occupies, from the LIST text of each line (the model)."""
     return sum(line_words(line) for line in listing_lines)
+
+
+def _stored_line_words(listed: str, typed: str = "") -> int:
+    """A stored line's words: the length of its stored form (``program_words``, exact
+    where that form is known; the constants' digits as typed), else the model's count."""
+    number, _, statement = listed.partition(" ")
+    try:
+        return len(encode_line(int(number), statement, typed))
+    except (ProgramWordsError, ValueError):
+        return line_words(listed)
 
 
 def variable_words(simple: int, arrays: Sequence[int] = (), strings: Sequence[int] = ()) -> int:
@@ -223,7 +234,8 @@ def free_words(listing_lines: Iterable[str], simple: int = 0,
 def free_words_after_run(machine) -> int:
     """What LIST leaves on the display: the free words, given the stored program and the
     variables the run created (``machine`` is a ``runtime.Machine``)."""
-    listing = [list_line(line) for line in machine.program.ordered()]
+    lines = machine.program.ordered()
     arrays = [a.capacity for a in machine.arrays.values()]
     strings = [s.size for s in machine.strings.values()]
-    return free_words(listing, simple=len(machine.scalars), arrays=arrays, strings=strings)
+    stored = sum(_stored_line_words(list_line(line), getattr(line, "typed", "")) for line in lines)
+    return EMPTY_FREE_WORDS - stored - variable_words(len(machine.scalars), arrays, strings)

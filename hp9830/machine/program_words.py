@@ -350,7 +350,8 @@ def decode_program(words: list[int]) -> list[str]:
 
 
 # -- encoding --------------------------------------------------------------------------------
-_KEYWORDS_INSIDE = ("THEN", "STEP", "TO", "OF", "AND", "OR", "NOT", "DATA", "KEY", "BIN")
+_KEYWORDS_INSIDE = ("THEN", "STEP", "TO", "OF", "AND", "OR", "NOT", "DATA", "KEY", "BIN",
+                    "ZER", "CON", "IDN", "TRN", "INV")
 _FUNCTION_WORDS = tuple(sorted(FUNCTIONS, key=len, reverse=True))
 _STATEMENT_WORDS = tuple(sorted({k for k in STATEMENTS.values() if k}, key=len, reverse=True))
 _TOKEN = re.compile(r'\s*(?:(?P<str>"[^"]*")|(?P<num>(?:\d+\.?\d*|\.\d+)(?:E[+-]?\d+)?)'
@@ -360,7 +361,8 @@ _INTEGER_FIRST = {"FIXED", "FLOAT"}
 _CASSETTE_WORDS = {k for (rom, _), k in STATEMENTS.items() if rom == CASSETTE}
 _STRING_ROM_WORDS = {"PRINT", "IF", "INPUT", "READ", "", "DATA", "DISP"}
 #: statements whose stored form is read (LOAD) but not yet written (STORE)
-_NOT_ENCODED = {"MAT", "MAT PRINT", "MAT READ", "REDIM"}
+_NOT_ENCODED: set[str] = set()
+_MATRIX_WORDS = {"MAT", "MAT PRINT", "MAT READ", "REDIM"}
 _PLOTTER_WORDS = {k for (rom, _), k in STATEMENTS.items() if rom == PLOTTER_ROM}
 
 
@@ -486,6 +488,9 @@ class _Encoder:
                 self.operand(variable_operand(text, "fn"))
                 if self.keyword != "DEF" or self.operands > 1:
                     self.words.append(word(USER_FN))
+            elif kind == "var" and self.rom == MATRIX_ROM and not text.endswith("$"):
+                dims = self._matrix_dims() if self.operands == 0 else 0
+                self.operand(variable_operand(text, {1: "array1", 2: "array2"}.get(dims, "whole")))
             elif kind == "var":
                 if text.endswith("$"):
                     self.operand(variable_operand(text, "string"))
@@ -512,6 +517,9 @@ class _Encoder:
                     self.flush()
                     self.words.append(word(KEYWORD, KEYWORD_OPERANDS[text]))
                     self.pending = NONE
+                elif text in MATRIX_WORDS:
+                    self.flush()
+                    self.words.append(word(KEYWORD, MATRIX_WORDS[text]))
                 else:
                     self.hold({"TO": TO, "STEP": STEP, "AND": AND, "OR": OR, "NOT": NOT}[text])
             else:  # an operator or a bracket
@@ -530,7 +538,8 @@ class _Encoder:
                     if self.stack:
                         self.stack.pop()
                 elif text == ",":
-                    self.hold(SUB_COMMA if self.stack and self.stack[-1] == "array" else COMMA)
+                    self.hold(SUB_COMMA if self.stack and self.stack[-1] == "array"
+                              and self.rom != MATRIX_ROM else COMMA)
                 elif text == ";":
                     self.hold(SEMICOLON)
                 elif text in "-+" and unary_place:
@@ -553,6 +562,13 @@ class _Encoder:
             i += 1
         self.flush()
         return self.words
+
+    def _matrix_dims(self) -> int:
+        """MAT A=CON[2,3], REDIM A[2,2]: the target is stored with the new dimensions."""
+        for k, (kind, text) in enumerate(self.tokens):
+            if text == "[":
+                return 2 if self._two_subscripts(k) else 1
+        return 0
 
     def _two_subscripts(self, at: int) -> bool:
         depth = 0
@@ -626,6 +642,8 @@ def statement_rom(keyword: str, tokens: list[tuple[str, str]]) -> int:
         return CASSETTE
     if keyword == "ENTER":
         return IO_ROM
+    if keyword in _MATRIX_WORDS:
+        return MATRIX_ROM
     if keyword in _STRING_ROM_WORDS:
         if keyword == "":
             return STRING_ROM if tokens and tokens[0][1].endswith("$") else MAINFRAME
@@ -655,17 +673,25 @@ def _string_variable_outside_functions(tokens: list[tuple[str, str]]) -> bool:
     return False
 
 
-def encode_line(number: int, statement: str) -> list[int]:
-    """A line as LIST shows it (the line number apart) -> its stored words."""
+def encode_line(number: int, statement: str, typed: str = "") -> list[int]:
+    """A line as LIST shows it (the line number apart) -> its stored words; ``typed``, the
+    statement as it was typed, gives the constants' digits as the keyboard stored them."""
     try:
-        return _encode_line(number, statement)
+        return _encode_line(number, statement, typed)
     except (ValueError, KeyError, IndexError, StopIteration) as err:
         if isinstance(err, ProgramWordsError):
             raise
         raise ProgramWordsError(f"line {number}: {statement!r} cannot be stored") from None
 
 
-def _encode_line(number: int, statement: str) -> list[int]:
+def _typed_numbers(typed: str) -> list[str]:
+    try:
+        return [t for k, t in _lex(typed) if k == "num"]
+    except ProgramWordsError:
+        return []
+
+
+def _encode_line(number: int, statement: str, typed: str = "") -> list[int]:
     statement = statement.strip()
     keyword, rest = statement_keyword(statement)
     if keyword == "REM":
@@ -681,6 +707,11 @@ def _encode_line(number: int, statement: str) -> list[int]:
     else:
         tokens = _lex(rest)
         rom = statement_rom(keyword, tokens)
+        typed_numbers = _typed_numbers(typed[len(keyword.replace(" ", "")):]) if typed else []
+        listed_numbers = [k for k, (kind, _) in enumerate(tokens) if kind == "num"]
+        if len(typed_numbers) == len(listed_numbers):
+            for k, literal in zip(listed_numbers, typed_numbers):
+                tokens[k] = ("num", literal)
         body = _Encoder(keyword, rom, tokens).encode()
     code = STATEMENT_CODES.get((keyword, statement_rom(keyword, _lex(rest)) if keyword not in ("REM", "FORMAT") else MAINFRAME))
     if code is None:
