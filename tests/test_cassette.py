@@ -235,3 +235,10 @@ def test_a_tape_stored_by_runs_here_is_read_by_the_firmware_as_by_the_emulator(t
     mine = result.printer.splitlines()
     complete = len(firmware) - 1                 # the firmware's run stopped in its last line
     assert complete > 60 and mine[:complete] == firmware[:complete]
+
+
+@pytest.mark.parametrize("name", ["v1", "v2", "v3", "v4", "v5"])
+def test_list_after_a_run_counts_the_stored_program_and_the_variables(name):
+    base = HERE / "memory" / name
+    result = run_program(base.with_suffix(".bas").read_text(), Keyboard.from_file(base.with_suffix(".inputs")))
+    assert result.display[-1] == base.with_suffix(".display.txt").read_text().splitlines()[-1]

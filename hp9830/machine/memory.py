@@ -238,4 +238,17 @@ def free_words_after_run(machine) -> int:
     arrays = [a.capacity for a in machine.arrays.values()]
     strings = [s.size for s in machine.strings.values()]
     stored = sum(_stored_line_words(list_line(line), getattr(line, "typed", "")) for line in lines)
-    return EMPTY_FREE_WORDS - stored - variable_words(len(machine.scalars), arrays, strings)
+    return EMPTY_FREE_WORDS - stored - stored_variable_words(len(machine.scalars), arrays, strings)
+
+
+#: what the run's variables take beside the exact stored program, measured on the firmware
+#: (DIM A[10] / A[1] / B[3,4] / A$[10] / A$[11], each set once, then LIST: 44, 8, 52, 8, 9
+#: words): a simple variable 6, an array 4 + 4 per element, a string 3 + 1 per 2 characters
+STORED_SIMPLE_WORDS, STORED_ARRAY_HEADER_WORDS, STORED_STRING_HEADER_WORDS = 6, 4, 3
+
+
+def stored_variable_words(simple: int, arrays: Sequence[int] = (), strings: Sequence[int] = ()) -> int:
+    """Words of the run's variables (counted with the exact stored program)."""
+    return (simple * STORED_SIMPLE_WORDS
+            + sum(STORED_ARRAY_HEADER_WORDS + NUMBER_WORDS * n for n in arrays)
+            + sum(STORED_STRING_HEADER_WORDS + math.ceil(n / 2) for n in strings))
