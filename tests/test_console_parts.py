@@ -117,6 +117,7 @@ def test_plot_view_redraws_only_when_the_sheet_changed(tmp_path: Path) -> None:
     assert view.update(moves) and (tmp_path / "p.png").read_bytes()[:4] == b"\x89PNG"
     assert not view.update(list(moves))
     assert view.update(moves + [[0, 9999, 1]])
+    assert view.update([[0, 0, 0], [0, 0, 1], [5000, 0, 1], [5000, 5000, 1]], sheet=2)  # new paper
 
 
 def test_session_stores_a_program_on_its_tape_and_the_record_keeps_the_tape(tmp_path: Path) -> None:

@@ -122,7 +122,8 @@ class Console:
         if self.plot.moves_drawn < 0:
             return [("class:plot", " plot: no pen moves yet")]
         shown = " · F12 shows it" if self.image_protocol else ""
-        return [("class:plot", f" plot: {self.plot.path} ({self.plot.moves_drawn} pen moves){shown}")]
+        sheet = f"sheet {self.plot.sheet}, " if self.plot.sheet > 1 else ""
+        return [("class:plot", f" plot: {self.plot.path} ({sheet}{self.plot.moves_drawn} pen moves){shown}")]
 
     def _help_text(self):
         text = LETTER_HELP if self.letter_mode() else HELP
@@ -262,8 +263,8 @@ class Console:
         loop = asyncio.get_running_loop()
         while True:
             await asyncio.sleep(0.3)
-            moves = self.session.plot_moves()
-            if await loop.run_in_executor(None, self.plot.update, moves):
+            sheet, moves = self.session.plot_sheet()
+            if await loop.run_in_executor(None, self.plot.update, moves, sheet):
                 self.app.invalidate()
 
     def run(self) -> None:
@@ -274,7 +275,8 @@ class Console:
             finally:
                 watcher.cancel()
         asyncio.run(main())
-        self.plot.update(self.session.plot_moves())
+        sheet, moves = self.session.plot_sheet()
+        self.plot.update(moves, sheet)
 
 
 def _show_image(png: bytes, protocol: str) -> None:

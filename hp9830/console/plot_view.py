@@ -44,13 +44,14 @@ class PlotView:
     def __init__(self, path: Path) -> None:
         self.path = Path(path)
         self.moves_drawn = -1
+        self.sheet = 0
         self.png: bytes = b""
 
-    def update(self, moves: list[list[int]]) -> bool:
-        """Redraw if the sheet changed; True when a new PNG was written."""
-        if not moves or len(moves) == self.moves_drawn:
+    def update(self, moves: list[list[int]], sheet: int = 1) -> bool:
+        """Redraw if the sheet (number ``sheet``) changed; True when a new PNG was written."""
+        if not moves or (sheet, len(moves)) == (self.sheet, self.moves_drawn):
             return False
         self.png = render.png_bytes(moves)
         write_atomic(self.path, self.png)
-        self.moves_drawn = len(moves)
+        self.sheet, self.moves_drawn = sheet, len(moves)
         return True

@@ -158,10 +158,13 @@ class Session:
     def printer_lines(self) -> list[str]:
         return self.machine.printer.lines
 
-    def plot_moves(self) -> list[list[int]]:
-        """The pen moves of the sheet on the plotter now."""
+    def plot_sheet(self) -> tuple[int, list[list[int]]]:
+        """The sheet on the plotter now: its number (1 for the first) and its pen moves."""
         plotter = self.machine.plotter
-        return list(plotter.sheets[-1]) if plotter is not None else []
+        if plotter is None:
+            return 1, []
+        sheets = list(plotter.sheets)
+        return len(sheets), list(sheets[-1])
 
     # -- files ------------------------------------------------------------------------------
     def record(self, stem: Path) -> list[Path]:
