@@ -18,6 +18,13 @@ def test_interpreter_benchmark_runs_and_agrees_with_the_arithmetic_unit() -> Non
     assert "ratio" in done.stdout
 
 
+def test_bode_benchmark_runs() -> None:
+    done = subprocess.run([sys.executable, str(BENCH / "bench_bode.py"), "--passes", "300"],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert "ratio" in done.stdout and "BODE" in done.stdout
+
+
 def test_csmp_benchmark_runs() -> None:
     """The 180 s orbiter run with every method (the script ignores its arguments)."""
     done = subprocess.run([sys.executable, str(BENCH / "bench_csmp.py"), "--help"],

@@ -11,9 +11,14 @@ from decimal import ROUND_HALF_UP, Decimal
 from .errors import BasicError
 
 
+#: the whole numbers a subscript usually is, found by value (Decimal("3.0") is 3 too)
+_SMALL = {Decimal(i): i for i in range(256)}
+
+
 def subscript(value: Decimal) -> int:
     """A subscript value as an integer (rounded, as the machine does)."""
-    return int(value.to_integral_value(rounding=ROUND_HALF_UP))
+    small = _SMALL.get(value)
+    return small if small is not None else int(value.to_integral_value(rounding=ROUND_HALF_UP))
 
 
 class NumArray:
