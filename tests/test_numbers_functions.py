@@ -162,12 +162,14 @@ def test_sqr_within_six_units_of_the_true_root(x: Decimal) -> None:
 @settings(max_examples=200, deadline=None)
 @given(twelve_digits)
 def test_log_of_a_power_of_ten_step(x: Decimal) -> None:
-    """LOG(x*10) - LOG(x) is the machine's LN10 up to the last digits of the two logs."""
+    """LOG(x*10) - LOG(x) is the machine's LN10 up to the rounding of the two differences
+    (e+1)*LN10 - sum, each to its larger operand's last digit."""
     if abs(x.adjusted()) > 90:
         return
     big, small = F.log(x.scaleb(1)), F.log(x)
-    unit = Decimal(1).scaleb(max(big.adjusted(), small.adjusted()) - 11)
-    assert abs(big - small - Decimal("2.302585093")) <= 3 * unit
+    frames = [big, small, (x.adjusted() + 2) * Decimal("2.302585093")]
+    unit = Decimal(1).scaleb(max(v.adjusted() for v in frames if v) - 11)
+    assert abs(big - small - Decimal("2.302585093")) <= 2 * unit
 
 
 @settings(max_examples=200, deadline=None)
