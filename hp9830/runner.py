@@ -78,6 +78,9 @@ def run_program(source: str, keyboard: Keyboard, *, auto_cont: bool = False,
     from .roms import cassette as _cassette_statements  # noqa: F401  (registers them)
     program = parse_program(source)
     machine = Machine(program, keyboard, max_steps=max_steps, timeout=timeout, auto_cont=auto_cont)
+    if tape is None:                 # the drive holds a blank cassette nobody keeps
+        from .devices.cassette import CassetteDrive, TapeImage
+        tape = CassetteDrive(TapeImage())
     machine.cassette = tape
     result = Result()
     try:
@@ -154,7 +157,7 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--outdir", type=Path, help="output folder (default outputs/<program>/)")
     r.add_argument("--auto-cont", action="store_true", help="press CONT at every STOP")
     r.add_argument("--max-steps", type=_positive_int, default=10_000_000, help="stop after N statements (default 10 million)")
-    r.add_argument("--tape", type=Path, help="cassette image (GO9800 .tape) in the drive; written back if the run changes it")
+    r.add_argument("--tape", type=Path, help="cassette image (GO9800 .tape) in the drive (a blank one if FILE does not exist); written back, atomically, if the run changes it")
     r.add_argument("--timeout", type=_positive_seconds, default=None, help="stop after S seconds")
     r.add_argument("--at-keyboard", action="store_true",
                    help="do not press RUN: the script does everything (a recorded console session)")
@@ -187,7 +190,7 @@ def main(argv: list[str]) -> int:
     if args.tape is not None:
         from .devices.cassette import CassetteDrive, TapeError, TapeImage
         try:
-            drive = CassetteDrive(TapeImage.read(args.tape))
+            drive = CassetteDrive(TapeImage.read(args.tape) if args.tape.exists() else TapeImage())
         except TapeError as err:
             print(f"hp9830: {err}", file=sys.stderr)
             return 2

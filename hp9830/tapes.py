@@ -31,13 +31,11 @@ def tlist_text(image: TapeImage) -> str:
 def program_listing(words: list[int]) -> list[str]:
     """The lines of a stored program as LIST prints them."""
     from .language.listing import list_line
-    from .language.parser import parse_program
+    from .roms.cassette import loaded_line
     out = []
     for line in pw.split_lines(words):
-        text = pw.decode_line(line)
-        program = parse_program(text)
-        stored = program.lines.get(line.number)
-        out.append(list_line(stored) if stored is not None else text)
+        stored = loaded_line(line)
+        out.append(list_line(stored) if stored is not None else pw.decode_line(line))
     return out
 
 

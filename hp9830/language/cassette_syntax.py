@@ -62,17 +62,17 @@ def parse_cassette(text: str, expression: Callable[[str], Any]) -> CassetteState
         return CassetteStatement(keyword, kind, (expression(parts[0]),), arrays)
     if keyword == "MARK" and len(parts) < 2:
         raise BasicError(14)
-    most = 2 if keyword in ("MARK", "LOAD", "LINK", "MERGE") and not kind else 1
+    most = {"MARK": 2, "LOAD": 2, "MERGE": 2, "LINK": 3}.get(keyword, 1) if not kind else 1
     if len(parts) > most:
         raise BasicError(7)
     args = [expression(parts[0])]
-    if len(parts) == 2:
+    for part in parts[1:]:
         if keyword == "MARK":
-            args.append(expression(parts[1]))
+            args.append(expression(part))
         else:
-            if not parts[1].isdigit():
+            if not part.isdigit():
                 raise BasicError(4)
-            args.append(parts[1])
+            args.append(part)
     return CassetteStatement(keyword, kind, tuple(args))
 
 

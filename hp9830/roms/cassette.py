@@ -15,7 +15,9 @@ from ..devices import cassette as tape
 from ..devices.cassette import CassetteDrive, CassetteError
 from ..language.cassette_syntax import CassetteStatement
 from ..language.listing import list_line
-from ..language.parser import parse_program
+from ..language import ast
+from ..language.entry import squeeze
+from ..language.parser import parse_program, parse_statement
 from ..machine import compiler
 from ..machine import program_words as pw
 from ..machine.errors import BasicError
@@ -46,9 +48,25 @@ def program_file_words(program) -> list[int]:
 
 
 def load_program_words(words: list[int]):
-    """A program file's words -> the program as the entry stores its decoded lines."""
-    text = "\n".join(pw.decode_program(words))
-    return parse_program(text)
+    """A program file's words -> the program with its decoded lines (those the language
+    here knows; a loaded line is not cut to the keyboard's 80 characters)."""
+    program = parse_program("")
+    for line in pw.split_lines(words):
+        stored = loaded_line(line)
+        if stored is not None:
+            program.lines[line.number] = stored
+    return program
+
+
+def loaded_line(line: "pw.StoredLine"):
+    """One stored line as the emulator's program holds it, or None if it cannot."""
+    text = pw.decode_line(line)
+    statement = text.split(" ", 1)[1] if " " in text else ""
+    typed = squeeze(statement)
+    try:
+        return ast.Line(line.number, parse_statement(typed), typed)
+    except BasicError:
+        return None
 
 
 def compile_cassette(comp, index: int, st: CassetteStatement) -> Callable[[], None]:
@@ -68,6 +86,10 @@ def compile_cassette(comp, index: int, st: CassetteStatement) -> Callable[[], No
         except pw.ProgramWordsError:
             raise BasicError(56) from None
     return run
+
+
+def _running(m, st) -> bool:
+    return any(line.statement is st for line in getattr(m, "lines", []))
 
 
 def _in_program(m, st) -> bool:
@@ -111,7 +133,10 @@ def execute(m, st: CassetteStatement, args) -> None:
             m.arrays.clear()
             m.strings.clear()
         m.program.lines.update(loaded.lines)
-        m.program_replaced = True
+        if _running(m, st):
+            # from a program: the run ends with the new program in memory (starting it
+            # at a line, and LINK's keeping of the variables, are not modelled yet)
+            raise compiler.Stop(end=True)
     else:
         raise BasicError(62)
 
