@@ -41,13 +41,14 @@ def test_character_size_over_18_4_percent_is_error_81(args):
     assert code_of(lambda: p.label_params(*args)) == 81
 
 
-def test_cplot_space_over_18_4_percent_is_error_81():
+def test_cplot_beyond_16_bit_tenths_is_error_81():
+    # tenths of a space times the space vector must fit in 16 bits (plot_cplot_limit_*)
     p = Plotter9862A()
-    p.cplot(15, 0)                      # 15 default spaces: a long move, but each space is small
-    assert p.moves == [[15 * 127, 0, 0]]
-    p.label_params(height=15, aspect=0.9, angle_rad=0.0)   # a 16.7 %-wide character, 27.8 % space
-    assert code_of(lambda: p.cplot(1, 0)) == 81
-    assert code_of(lambda: p.cplot(0, 1)) == 81              # a 25 % line
+    p.cplot(25.8, 0)                    # 258 x 127 = 32766
+    assert p.moves == [[round(25.8 * 127), 0, 0]]
+    assert code_of(lambda: p.cplot(25.9, 0)) == 81          # 259 x 127 = 32893
+    p.cplot(-25.8, 12.8)                # 128 x 255 = 32640
+    assert code_of(lambda: p.cplot(0, 12.9)) == 81          # 129 x 255 = 32895
 
 
 def test_axis_start_off_the_paper_is_error_82():

@@ -91,10 +91,6 @@ class CharacterCell:
         (sx, sy), (lx, ly) = self.space, self.line
         return tenth(a * sx + b * lx), tenth(a * sy + b * ly)
 
-    def spaces(self, x: Decimal, y: Decimal) -> tuple[int, int]:
-        """x character spaces and y lines (CPLOT): whole tenths of each, then one step."""
-        return self.step(round_unit(Decimal(x) * 10), round_unit(Decimal(y) * 10))
-
 
 Command = tuple[str, int, int]       # ("M" | "D" | "P", x, y) on the 10 x 6 grid
 

@@ -57,9 +57,11 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
 * Axes [``plot_axes_*``]: raise, move to the start, lower, a tic of +48 and
   -48 units across the axis and back at start + k·tic (12-digit decimal) while
   within start..end, a move to the end, raise.  A negative tic therefore gives
-  only the tic at the start (``plot_axes_negtic``).  Start point off the paper,
-  or |tic| under 1/9999 of the scale range: ERROR 82 [card] (for the tic, after
-  the first tic is drawn, as the reference saw).  The end is clipped to the paper.
+  only the tic at the start (``plot_axes_negtic``).  Crossing, start or a given
+  end off the paper (as for PLOT), or |tic| under 1/9999 of the scale range:
+  ERROR 82 [card] (for the tic, after the first tic is drawn, as the reference
+  saw; for the others before anything is drawn, ``plot_axis_end_off``).  The
+  default end (xmax or ymax plus the OFFSET) is limited to the paper.
 * Characters: see ``lettering`` (space and line vectors in whole units, strokes
   in tenths of them, each relative move rounded on its own).  The size from
   LABEL stays in force for LABEL, CPLOT and LETTER.  The carriage return goes
@@ -69,8 +71,9 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
   (``plot_label_format`` has moves at x = 10667) but stop at 0 on each axis, as
   the plotter (GO9800's 9862A, the oracle's recorder) does; the renderer clips
   the rest at the paper edge.
-* ERROR 81 [card]: height, width (height/aspect·distortion) or a CPLOT move
-  over 18.4 % of the area (1839.8 units); an aspect of 0 counts as too wide.
+* ERROR 81 [card]: height or width (height/aspect·distortion) over 18.4 % of
+  the area; an aspect of 0 counts as too wide; a CPLOT move too large for the
+  ROM's 16-bit arithmetic (see ``cplot``).
 * OFFSET also shifts the axes' crossing, start and end, the default start and
   end (xmin..xmax) too; the end is then limited to the paper
   (``plot_scale_offset``: after OFFSET 20,20, XAXIS 0,10 runs from 2000 to 9999).
@@ -82,12 +85,11 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
 from __future__ import annotations
 
 import json
-import math
 from decimal import ROUND_HALF_UP, Decimal
 from pathlib import Path
 from typing import Any, Union
 
-from hp9830.devices.lettering import CharacterCell, char_code, glyph_moves
+from hp9830.devices.lettering import CharacterCell, char_code, glyph_moves, round_unit
 from hp9830.machine.errors import BasicError
 from hp9830.numbers import TRUNCATE
 from hp9830.outfiles import write_atomic
@@ -277,9 +279,9 @@ class Plotter9862A:
         c = TRUNCATE.add(_dec(cross), o_across)
         a0 = TRUNCATE.add(along.lo if start is None else _dec(start), o_along)
         a1 = TRUNCATE.add(along.hi if end is None else _dec(end), o_along)
-        pc, pa0 = across.units(c), along.units(a0)
-        if not (0 <= pc <= FULL_SCALE and 0 <= pa0 <= FULL_SCALE):
+        if _edge(across, c)[1] or _edge(along, a0)[1] or (end is not None and _edge(along, a1)[1]):
             raise BasicError(82)
+        pc = across.units(c)
         a1 = self._clamp_user(along, a1)
 
         def point(a: Decimal) -> tuple[int, int]:
@@ -287,9 +289,12 @@ class Plotter9862A:
             return (p, pc) if horizontal else (pc, p)
 
         def tic_mark() -> None:
+            # a half tic that would leave the paper is not drawn (plot_axis_edges)
             x, y = self.x, self.y
             for d in (TIC_UNITS, -TIC_UNITS, 0):
-                self._move_to(x, y + d) if horizontal else self._move_to(x + d, y)
+                tx, ty = (x, y + d) if horizontal else (x + d, y)
+                if 0 <= tx <= FULL_SCALE and 0 <= ty <= FULL_SCALE:
+                    self._move_to(tx, ty)
 
         self._set_pen(False)
         self._move_to(*point(a0))
@@ -371,16 +376,20 @@ class Plotter9862A:
         self._line_spaces = 0
 
     def cplot(self, cx: Number, cy: Number) -> None:
-        """CPLOT: raise the pen, move by character spaces and lines."""
-        # The card's limit (a move "greater than 18.4 % of the plotting area") is applied to
-        # one character space / line: the thesis's GRAPH moves CPLOT -7,-0.3 with 2.5 %
-        # characters (a 24 % move in all) and the real machine drew those labels.
-        limit = float(SIZE_LIMIT_PCT) * FULL_SCALE / 100
-        x, y = _dec(cx), _dec(cy)
-        if (x and math.hypot(*self.cell.space) > limit) or (y and math.hypot(*self.cell.line) > limit):
+        """CPLOT: raise the pen, move by character spaces and lines.
+
+        The ROM takes cx and cy in whole tenths and multiplies them by the space and
+        line vectors in 16-bit binary: a product over 32767 is ERROR 81, the card's
+        "CPLOT move too large" (``plot_cplot_limit_*``: with a space of 167 units
+        CPLOT 19 moves, CPLOT 19.9 is ERROR 81; with 667, CPLOT 4 moves and 5 is not).
+        """
+        a, b = round_unit(_dec(cx) * 10), round_unit(_dec(cy) * 10)
+        (sx, sy), (lx, ly) = self.cell.space, self.cell.line
+        if any(abs(q) > 32767 for q in (a * sx, a * sy, b * lx, b * ly,
+                                        a * sx + b * lx, a * sy + b * ly)):
             raise BasicError(81)
         self._set_pen(False)
-        self._move_by(*self.cell.spaces(x, y))
+        self._move_by(*self.cell.step(a, b))
 
     def letter_begin(self) -> None:
         """LETTER: typewriter mode; each key is drawn at once."""
