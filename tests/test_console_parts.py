@@ -176,3 +176,11 @@ def test_the_halt_is_told_in_words(session: Session) -> None:
         session.enter(line)
     assert session.wait_idle()
     assert session.halted() == "ERROR 40 IN LINE 10" and session.display == "ERROR 40 IN LINE 10"
+
+
+def test_without_a_tape_the_drive_holds_a_blank_cassette(session: Session, tmp_path: Path) -> None:
+    for line in ["MARK 1,100", "10 PRINT 5", "20 END", "STORE 0", "SCRATCH", "LOAD 0", "RUN"]:
+        session.enter(line)
+    assert session.wait_idle()
+    assert session.printer_lines == [" 5"]
+    assert [f.suffix for f in session.record(tmp_path / "blank")] == [".bas", ".inputs"]

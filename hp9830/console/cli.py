@@ -34,7 +34,8 @@ def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="hp9830 console", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("program", nargs="?", type=Path, help="a program typed in at power-on")
-    p.add_argument("--tape", type=Path, help="a cassette image in the drive")
+    p.add_argument("--tape", type=Path, help="a cassette image (GO9800 .tape) in the drive (a blank one "
+                   "if FILE does not exist), written back if the session changes it")
     p.add_argument("--outdir", type=Path, help="on switching off, write the run's files here")
     p.add_argument("--printer", type=Path, help="on switching off, write the printer's text here")
     p.add_argument("--plot", type=Path, help="the plot's PNG, kept up to date")
@@ -73,7 +74,7 @@ def _console(args: argparse.Namespace) -> int:
     if args.tape is not None:
         from ..devices.cassette import CassetteDrive, TapeError, TapeImage
         try:
-            drive = CassetteDrive(TapeImage.read(args.tape))
+            drive = CassetteDrive(TapeImage.read(args.tape) if args.tape.exists() else TapeImage())
         except TapeError as err:
             print(f"hp9830 console: {err}", file=sys.stderr)
             return 2
@@ -113,7 +114,7 @@ def _save(session, args: argparse.Namespace, plot) -> int:
             session.save_outputs(args.outdir)
             saved.append(f"{args.outdir}/")
         drive = session.machine.cassette
-        if drive is not None and drive.changed:
+        if args.tape is not None and drive.changed:
             drive.image.write(args.tape)
             saved.append(f"tape {args.tape}")
         if args.record is not None:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import threading
 from pathlib import Path
 
-from ..devices.cassette import CassetteDrive
+from ..devices.cassette import CassetteDrive, TapeImage
 from ..devices.keyboard import Action
 from ..language.listing import list_line
 from ..language.parser import parse_program
@@ -43,9 +43,10 @@ class Session:
         self.source = source
         self.keyboard = LiveKeyboard()
         self.machine = Machine(parse_program(source), self.keyboard, max_steps=NO_LIMIT)
-        self.machine.cassette = tape
-        #: the tape as it was at power-on, for the record of the session
+        #: the tape as it was at power-on, for the record of the session (none given:
+        #: the drive holds a blank cassette nobody keeps, as in a batch run)
         self.tape_at_start = tape.image.to_bytes() if tape is not None else None
+        self.machine.cassette = tape if tape is not None else CassetteDrive(TapeImage())
         self.trouble: str | None = None        # an internal error, said in the status line
         self._thread = threading.Thread(target=self._attend, name="hp9830A", daemon=True)
 
