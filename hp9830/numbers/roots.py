@@ -38,21 +38,23 @@ def square_root(x: Decimal) -> Decimal:
         if q >= 10000000000:
             return value(False, q * 10, exponent + 1)
         return value(False, q * 100, exponent)
-    # 11th digit: the marker 5 has left the register; the subtrahend is q*10 + count
-    x = q * 10
-    c = 0
-    while c < 9 and x < r:
-        r -= x
-        c += 1
-        x += 1
+    # 11th digit: the marker 5 has left the register; the subtrahend is q*10 + count, so
+    # c subtractions take c*b + c(c-1)/2, each allowed while it leaves the rest positive
+    b = q * 10
+    c = (r - 1) // b
+    if c > 9:
+        c = 9
+    while c and c * b + c * (c - 1) // 2 >= r:
+        c -= 1
+    r -= c * b + c * (c - 1) // 2
+    x = b + c
     if x == r:
         return value(False, x * 10, exponent)
     r = r * 10 % FULL
     # 12th digit: the counting digit is outside the register as well: subtrahend x
-    c = 0
-    while c < 9 and x < r:
-        r -= x
-        c += 1
-    if x == r:
+    c = (r - 1) // x
+    if c > 9:
+        c = 9
+    if r - c * x == x:
         return value(False, x * 10, exponent)
     return value(False, x * 10 + c, exponent)
