@@ -242,3 +242,35 @@ def test_list_after_a_run_counts_the_stored_program_and_the_variables(name):
     base = HERE / "memory" / name
     result = run_program(base.with_suffix(".bas").read_text(), Keyboard.from_file(base.with_suffix(".inputs")))
     assert result.display[-1] == base.with_suffix(".display.txt").read_text().splitlines()[-1]
+
+
+def test_run_with_a_tape_writes_it_back_only_when_the_run_changed_it(tmp_path, capsys):
+    from hp9830.cli import main
+    tape = tmp_path / "t1.tape"
+    tape.write_bytes(T1.read_bytes())
+    before = tape.stat().st_mtime_ns
+    out = tmp_path / "out"
+    assert main(["run", str(HERE / "t1_read.bas"), "--inputs", str(HERE / "t1_read.inputs"),
+                 "--tape", str(tape), "--outdir", str(out)]) == 0
+    assert tape.read_bytes() == T1.read_bytes() and tape.stat().st_mtime_ns == before
+    prog = tmp_path / "store.bas"
+    prog.write_text("10 PRINT 1\n20 END\n")
+    script = tmp_path / "store.inputs"
+    script.write_text("@TYPE STORE 5\n")
+    assert main(["run", str(prog), "--inputs", str(script), "--tape", str(tape), "--outdir", str(out)]) == 0
+    assert tapes.extract_text(TapeImage.read(tape), 5) == "\n10 PRINT 1\n20 END \n\n"
+    capsys.readouterr()
+
+
+def test_tape_commands_new_add_list_extract(tmp_path, capsys):
+    tape = tmp_path / "new.tape"
+    assert tapes.main(["new", str(tape), "--mark", "2,200"]) == 0
+    assert tapes.main(["add", str(tape), str(HERE / "t1_p0.bas"), "1"]) == 0
+    assert tapes.main(["list", str(tape)]) == 0
+    assert capsys.readouterr().out == ("\n 0    0    200  0    0    0    0   \n"
+                                       " 1    3    200  56   10   80   0   \n"
+                                       " 2    0    200  0    0    0    0   \n")
+    assert tapes.main(["extract", str(tape), "1"]) == 0
+    assert capsys.readouterr().out == (HERE / "t1-listing" / "file00.list.txt").read_text()
+    assert tapes.main(["add", str(tape), str(HERE / "t1_p0.bas"), "7"]) == 1      # not marked
+    assert "ERROR 58" in capsys.readouterr().err
