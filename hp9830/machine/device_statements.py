@@ -171,7 +171,9 @@ class DeviceStatements:
             layout = PrintLayout(width=72, emit=lines.append)
             ends_open = self._place(layout, items)
             layout.end(ends_open)
-            text = "\n".join(lines + ([layout.pending] if layout.pending else []))
+            # laid out as PRINT would (72 columns), but the plotter's line does not break:
+            # the next item follows the padding blanks on the same line (plot_label_long)
+            text = "".join(lines + ([layout.pending] if layout.pending else []))
         else:
             values = []
             for kind, value, _ in items:
