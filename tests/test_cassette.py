@@ -68,8 +68,8 @@ def test_each_stored_line_reads_back_as_the_firmware_lists_it(tape, number, list
     lines = tapes.program_listing(program_file(tape, number).words)
     differing = [l for l in lines if listed[int(l.split()[0])] != l]
     # lines the language does not list as the firmware does yet (RND(X), the string
-    # functions with a quoted operand, <= and >=, an empty REM) are the only differences
-    assert all(any(k in l for k in ("RND", "POS(", ">=", "<=", "REM")) for l in differing), differing
+    # functions with a quoted operand) are the only differences
+    assert all(any(k in l for k in ("RND", "POS(")) for l in differing), differing
 
 
 @pytest.mark.parametrize("tape,number,free", [(T1, 0, 15011), (T1, 1, 14969), (T1, 4, 14981),

@@ -31,7 +31,7 @@ def expr(node) -> str:
             return f" NOT {expr(node.operand)}"
         return node.op + expr(node.operand)
     if isinstance(node, ast.Binary):
-        op = f" {node.op} " if node.op in ("AND", "OR") else node.op
+        op = f" {node.op} " if node.op in ("AND", "OR", ">=", "<=") else node.op
         return expr(node.left) + op + expr(node.right)
     if isinstance(node, ast.Call):
         return node.func + expr(node.arg)
@@ -118,7 +118,7 @@ def statement(st) -> str:
         head = f"DEF FN{st.letter}({st.param})"
         return head + (f"={expr(st.body)}" if st.body is not None else "")
     if isinstance(st, ast.Rem):
-        return "REM " + st.text
+        return "REM " + st.text if st.text else "REM"
     if isinstance(st, ast.NumberMode):
         return st.kind + " " + (expr(st.digits) if st.digits is not None else "")
     if isinstance(st, ast.AngleMode):

@@ -77,7 +77,7 @@ OPERATOR_TEXT: dict[int, str] = {
     EQUALS: "=", PLUS: "+", MINUS: "-", TIMES: "*", DIVIDE: "/", POWER: "^", GREATER: ">",
     LESS: "<", NOT_EQUAL: "#", RELATION_EQUALS: "=", NEGATE: "-", POSITIVE: "+",
     BRACKET_OPEN: "[", OPEN: "(", OR: " OR ", AND: " AND ", NOT: " NOT ",
-    GREATER_EQUAL: ">=", LESS_EQUAL: "<=", STEP: " STEP ", TO: " TO ",
+    GREATER_EQUAL: " >= ", LESS_EQUAL: " <= ", STEP: " STEP ", TO: " TO ",
 }
 BINARY = {"+": PLUS, "-": MINUS, "*": TIMES, "/": DIVIDE, "^": POWER, ">": GREATER,
           "<": LESS, "#": NOT_EQUAL, ">=": GREATER_EQUAL, "<=": LESS_EQUAL, "=": EQUALS}
@@ -90,7 +90,7 @@ STRING_RELATIONS = {"=": 0x0A0, "#": 0x080, ">=": 0x060, "<": 0x0C0}
 MATRIX_WORDS = {"TRN": 0x020, "INV": 0x040, "ZER": 0x060, "CON": 0x080, "IDN": 0x0A0}
 THEN_OPERAND, OF_OPERAND = 0x204, 0x224
 #: FORMAT specifications: letter number -> text (with F: followed by an integer, F10 .2)
-FORMAT_LETTERS = {3: "F", 4: "E", 7: "X", 8: "/", 9: "."}
+FORMAT_LETTERS = {3: "F", 4: "E", 6: "B", 7: "X", 8: "/", 9: "."}
 KEYWORD_TEXT: dict[int, str] = {
     **{n << 5: t for n, t in FORMAT_LETTERS.items()},
     **{v: f" {k} " for k, v in KEYWORD_OPERANDS.items()},
@@ -272,16 +272,16 @@ def _decode_line(line: StoredLine) -> str:
         first = rest[0] & 0xFF
         text = (chr(first) if first else "") + chars(rest[1:], 2 * len(rest[1:])).rstrip("\0")
         return f"{line.number} {keyword}{text}"
-    body = decode_expression(rest, line.number, rom)
-    head = keyword
-    if keyword and body and not body.startswith(" "):
-        head += " "
-    return f"{line.number} {head}{body}".rstrip() if not body else f"{line.number} {head}{body}"
+    body = decode_expression(rest, line.number, rom, keyword)
+    head = keyword + " " if keyword else ""       # LIST's blank after the keyword, always
+    return f"{line.number} {head}{body}"
 
 
-def decode_expression(words: list[int], number: int, rom: int = MAINFRAME) -> str:
+def decode_expression(words: list[int], number: int, rom: int = MAINFRAME, keyword: str = "") -> str:
     out: list[str] = []
-    keyword_text = ({v: k for k, v in MATRIX_WORDS.items()} if rom == MATRIX_ROM else KEYWORD_TEXT)
+    keyword_text = ({v: k for k, v in MATRIX_WORDS.items()} if rom == MATRIX_ROM
+                    else {n << 5: t for n, t in FORMAT_LETTERS.items()} if keyword == "FORMAT"
+                    else KEYWORD_TEXT)
     i = 0
     first = True
     while i < len(words):
