@@ -18,8 +18,8 @@ Everything here was read from the pen moves of the genuine firmware (see
   sent relative to the one before and rounded on its own, so errors add up
   along a line as on paper (``plot_font_all``: 4 % high, aspect 1.5 gives
   S = (444, 0), L = (0, 667); six steps across are 266, five up 334).
-* Carriage return goes back n·S (n = character spaces advanced since the line
-  began), line feed goes by −L.  CPLOT x, y takes x and y in whole tenths
+* Carriage return goes back n·S (n = characters drawn since the last carriage
+  return), line feed goes by −L.  CPLOT x, y takes x and y in whole tenths
   (rounded half away from zero) and moves one grid step of that size
   (``plot_cplot``: CPLOT 0.5,0.25 with L = (0, 500) goes up 150).
 """
