@@ -274,3 +274,11 @@ def test_tape_commands_new_add_list_extract(tmp_path, capsys):
     assert capsys.readouterr().out == (HERE / "t1-listing" / "file00.list.txt").read_text()
     assert tapes.main(["add", str(tape), str(HERE / "t1_p0.bas"), "7"]) == 1      # not marked
     assert "ERROR 58" in capsys.readouterr().err
+
+
+def test_tlist_of_a_blank_cassette_is_its_one_empty_mark():
+    base = HERE / "blank" / "bt"
+    drive = CassetteDrive(TapeImage.read(HERE / "blank.tape"))
+    result = run_program(base.with_suffix(".bas").read_text(), Keyboard.from_file(base.with_suffix(".inputs")),
+                         tape=drive)
+    assert result.printer == base.with_suffix(".printer.txt").read_text()

@@ -172,15 +172,12 @@ class TapeImage:
                 continue
             head_end = i + 1 + 2 * (HEADER_WORDS + 1)
             if head_end > len(cells):
-                if not out and all(c == 0 for c in cells[i + 1:]):
-                    break                          # a blank cassette's closing mark
                 if all(c == 0 for c in cells[i + 1:]):
+                    # a mark at the very end of the image: blank tape after it, read as zeros
+                    out.append(TapeFile(i, FileHeader(0, 0, NULL_FILE, 0, bookkeeping=(0,) * 5)))
                     break
                 raise TapeError(f"{name}: truncated in the header of the file at cell {i}")
             hw = [self.word_at(i + 1 + 2 * k) for k in range(HEADER_WORDS + 1)]
-            if all(w == 0 for w in hw):
-                i += 1                             # an unused file mark (blank cassette)
-                continue
             if checksum(hw[:HEADER_WORDS]) != hw[HEADER_WORDS]:
                 raise TapeError(f"{name}: header checksum wrong for the file at cell {i} (ERROR 59)")
             header = FileHeader(*hw[:7], bookkeeping=tuple(hw[7:HEADER_WORDS]))
