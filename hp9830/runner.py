@@ -25,8 +25,9 @@ from typing import Iterable
 
 from .devices.keyboard import Keyboard, ScriptError
 from .outfiles import write_atomic
+from . import roms  # noqa: F401  (registers the plug-in ROMs' statements)
 from .language.listing import list_line
-from .language.parser import parse_program
+from .language.parser import Program, parse_program
 from .machine.runtime import KeyboardWait, Machine, RunLimit
 
 
@@ -75,13 +76,14 @@ def run_program(source: str, keyboard: Keyboard, *, auto_cont: bool = False,
     """Type the program in and press RUN (or, ``at_keyboard``, leave every key, RUN
     included, to the keyboard script, as a recorded console session does).  ``tape``:
     a ``CassetteDrive`` in the machine (its image changes if the run writes it)."""
-    from .roms import cassette as _cassette_statements  # noqa: F401  (registers them)
-    program = parse_program(source)
+    program = Program()
     machine = Machine(program, keyboard, max_steps=max_steps, timeout=timeout, auto_cont=auto_cont)
     if tape is None:                 # the drive holds a blank cassette nobody keeps
         from .devices.cassette import CassetteDrive, TapeImage
         tape = CassetteDrive(TapeImage())
     machine.cassette = tape
+    for raw in source.splitlines():         # typed in, END OF LINE after each line
+        machine.type_line(raw)
     result = Result()
     try:
         halt = machine.attend() if at_keyboard else machine.run()

@@ -12,6 +12,8 @@ class Printer:
     def __init__(self, echo: Callable[[str], None] | None = None) -> None:
         self.lines: list[str] = []
         self._echo = echo
+        #: LOWCASE (Advanced Programming I): lower-case letters printed as sent
+        self.lower_case = False
 
     def print_line(self, line: str, echo: bool = True) -> None:
         self.lines.append(line)

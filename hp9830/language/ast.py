@@ -72,18 +72,43 @@ class Det:
 
 @dataclass(frozen=True)
 class StrLen:
-    var: str
+    var: "StrRef"
 
 
 @dataclass(frozen=True)
 class StrPos:
-    var: str
-    pattern: str
+    var: "StrRef"
+    pattern: Union["Str", "StrRef"]
 
 
 @dataclass(frozen=True)
 class StrVal:
-    var: str
+    var: "StrRef"
+
+
+@dataclass(frozen=True)
+class Res:
+    """RES: the last result computed at the keyboard."""
+
+
+@dataclass(frozen=True)
+class Call2:
+    func: str                      # ROT INOR BIAND (Extended I/O)
+    left: "Expr"
+    right: "Expr"
+
+
+@dataclass(frozen=True)
+class FcCall:
+    name: str                      # FC"NAME" arg (Advanced Programming I)
+    arg: "Expr"
+
+
+@dataclass(frozen=True)
+class PrintControl:
+    """SPA n, LIN n, WBYTE n as a PRINT/WRITE/OUTPUT item (Extended I/O)."""
+    kind: str
+    arg: "Expr"
 
 
 @dataclass(frozen=True)
@@ -116,7 +141,7 @@ def is_text(node) -> bool:
 
 
 Expr = Union[Num, Var, Element, Paren, Pi, Unary, Binary, Call, FnCall, Det, StrLen,
-             StrPos, StrVal]
+             StrPos, StrVal, Res, Call2, FcCall]
 Target = Union[Var, Element, StrRef]
 
 
@@ -214,7 +239,7 @@ class Gosub:
 
 @dataclass(frozen=True)
 class Return:
-    pass
+    value: Optional[Expr] = None   # RETURN expr ends a multi-line function
 
 
 @dataclass(frozen=True)
@@ -307,9 +332,58 @@ class Label:
     items: tuple[PrintItem, ...]
 
 
+@dataclass(frozen=True)
+class RomCall:
+    """A ROM statement of a keyword and plain expression operands: BEEP, SCROLLL n,
+    SCROLLR n, LOWCASE, HIGHCASE, DUP n[,m]."""
+    keyword: str
+    args: tuple[Expr, ...] = ()
+
+
+@dataclass(frozen=True)
+class IoStatement:
+    """ENTER (sc,f[,table]) list / OUTPUT (sc,f[,table]) list (Extended I/O)."""
+    keyword: str
+    select_code: Expr
+    format_line: Optional[int]     # None for *
+    table: Optional[str]
+    items: tuple = ()
+
+
+@dataclass(frozen=True)
+class Cmd:
+    """CMD "..." [,items]: HP-IB commands (Extended I/O)."""
+    items: tuple = ()
+
+
+@dataclass(frozen=True)
+class Transfer:
+    """TRANSFER A$ TO B[i,j] or TRANSFER B[i,j] TO A$ (Advanced Programming I)."""
+    string: StrRef
+    array: Element
+    to_array: bool
+
+
+@dataclass(frozen=True)
+class DefName:
+    """DFC "NAME"(p)=expr: a function called by name, FC"NAME" (Advanced Programming I)."""
+    name: str
+    param: str
+    body: Optional[Expr]
+
+
+@dataclass(frozen=True)
+class Command:
+    """A command (LIST, RUN, XREF, TRACE ...): executed when typed, even with a line number."""
+    word: str
+    args: tuple[int, ...] = ()
+    text: str = ""
+
+
 Statement = Union[Let, Print, Disp, Write, Format, Input, Read, Data, Restore, Dim, Redim,
                   Goto, Gosub, Return, If, For, Next, Stop, End, Wait, Def, Rem, NumberMode,
-                  AngleMode, MatRead, MatPrint, MatAssign, PlotterCall, Label]
+                  AngleMode, MatRead, MatPrint, MatAssign, PlotterCall, Label, RomCall,
+                  IoStatement, Cmd, Transfer, DefName]
 
 
 @dataclass(frozen=True)

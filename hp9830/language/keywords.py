@@ -7,13 +7,21 @@ STATEMENT_KEYWORDS: tuple[str, ...] = (
     "DIM", "COM", "GOTO", "GOSUB", "RETURN", "IF", "FOR", "NEXT", "STOP", "END", "WAIT", "DEF",
     "FIXED", "FLOAT", "STANDARD", "DEG", "RAD", "GRAD", "MAT", "SCALE", "XAXIS", "YAXIS",
     "PLOT", "IPLOT", "CPLOT", "OFFSET", "LABEL", "LETTER", "PEN", "REM",
+    # 11272B Extended I/O
+    "ENTER", "OUTPUT", "CMD",
+    # 11279B Advanced Programming I
+    "BEEP", "SCROLLL", "SCROLLR", "TRANSFER", "LOWCASE", "HIGHCASE", "DFC", "DUP",
 )
 
 #: words inside statements: separators, MAT operations, operators and functions
 OPERAND_KEYWORDS: tuple[str, ...] = (
     "THEN", "TO", "STEP", "OF", "ZER", "CON", "IDN", "INV", "TRN", "AND", "OR", "NOT",
     "SIN", "COS", "TAN", "ATN", "EXP", "LOG", "LGT", "SQR", "ABS", "INT", "SGN", "RND",
-    "PI", "TAB", "LEN", "POS", "VAL", "DET",
+    "PI", "TAB", "LEN", "POS", "VAL", "DET", "RES",
+    # 11272B Extended I/O
+    "STAT", "RBYTE", "ROT", "INOR", "BIAND", "SPA", "LIN", "WBYTE",
+    # 11279B Advanced Programming I
+    "OCT", "FC",
 )
 
 

@@ -40,11 +40,19 @@ def expr(node) -> str:
     if isinstance(node, ast.Det):
         return f"DET({node.matrix})"
     if isinstance(node, ast.StrLen):
-        return f"LEN({node.var})"
+        return f"LEN({expr(node.var)})"
     if isinstance(node, ast.StrPos):
-        return f"POS({node.var},{node.pattern})"
+        return f"POS({expr(node.var)},{expr(node.pattern)})"
     if isinstance(node, ast.StrVal):
-        return f"VAL({node.var})"
+        return f"VAL({expr(node.var)})"
+    if isinstance(node, ast.Res):
+        return "RES"
+    if isinstance(node, ast.Call2):
+        return f"{node.func}({expr(node.left)},{expr(node.right)})"
+    if isinstance(node, ast.FcCall):
+        return f'FC"{node.name}"{expr(node.arg)}'
+    if isinstance(node, ast.PrintControl):
+        return node.kind + expr(node.arg)
     if isinstance(node, ast.Str):
         return f'"{node.text}"'
     if isinstance(node, ast.StrRef):
@@ -135,6 +143,23 @@ def statement(st) -> str:
         spec = "*" if st.format_line is None else str(st.format_line)
         params = "".join("," + expr(p) for p in st.params)
         return f"LABEL ({spec}{params})" + print_items(st.items)
+    if isinstance(st, ast.Return) and st.value is not None:
+        return "RETURN " + expr(st.value)
+    if isinstance(st, ast.RomCall):
+        return st.keyword + " " + ",".join(expr(a) for a in st.args)
+    if isinstance(st, ast.IoStatement):
+        fmt = "*" if st.format_line is None else str(st.format_line)
+        table = "," + st.table if st.table else ""
+        return f"{st.keyword} ({expr(st.select_code)},{fmt}{table})" + ",".join(expr(i) for i in st.items)
+    if isinstance(st, ast.Cmd):
+        return "CMD " + ",".join(expr(i) for i in st.items)
+    if isinstance(st, ast.Transfer):
+        if st.to_array:
+            return f"TRANSFER {expr(st.string)} TO {expr(st.array)}"
+        return f"TRANSFER {expr(st.array)} TO {expr(st.string)}"
+    if isinstance(st, ast.DefName):
+        head = f'DFC "{st.name}"({st.param})'
+        return head + (f"={expr(st.body)}" if st.body is not None else "")
     simple = {ast.Return: "RETURN ", ast.Stop: "STOP ", ast.End: "END "}
     return simple[type(st)]
 

@@ -20,6 +20,7 @@ from . import ast
 from .cassette_syntax import is_cassette_statement, parse_cassette
 from .entry import MAX_LINE, split_line
 from .format_spec import parse_format
+from .rom_builders import RomStatements, parse_command
 from .syntax_errors import diagnose
 
 GRAMMAR = Path(__file__).with_name("grammar.lark")
@@ -83,6 +84,8 @@ def enter_line(program: Program, raw: str) -> None:
     except BasicError as err:
         program.entry_errors.append(EntryError(typed.typed, err.code, typed.number))
         return
+    if isinstance(statement, ast.Command):
+        return                      # executed when typed (see machine/commands), never stored
     program.lines[typed.number] = ast.Line(typed.number, statement, typed.text)
 
 
@@ -90,6 +93,9 @@ def parse_statement(text: str) -> ast.Statement:
     """Parse one blank-free statement; raise BasicError with the machine's entry error."""
     if text.startswith("REM"):
         return ast.Rem(text[3:])
+    command = parse_command(text)
+    if command is not None:
+        return command
     if text.count('"') % 2:
         raise BasicError(20)
     if is_cassette_statement(text):
@@ -178,7 +184,7 @@ def _listed_mantissa(mantissa: str) -> str:
 
 
 @v_args(inline=True)
-class StatementBuilder(Transformer):
+class StatementBuilder(RomStatements):
     """Builds the AST from lark's tree; semantic entry checks raise BasicError."""
 
     def start(self, statement):
@@ -216,14 +222,14 @@ class StatementBuilder(Transformer):
     def det(self, _, name):
         return ast.Det(str(name))
 
-    def len_call(self, _, name):
-        return ast.StrLen(str(name))
+    def len_call(self, _, ref):
+        return ast.StrLen(ref)
 
-    def pos_call(self, _, a, b):
-        return ast.StrPos(str(a), str(b))
+    def pos_call(self, _, ref, pattern):
+        return ast.StrPos(ref, _string_value(pattern))
 
-    def val_call(self, _, name):
-        return ast.StrVal(str(name))
+    def val_call(self, _, ref):
+        return ast.StrVal(ref)
 
     def sign(self, op, operand):
         return ast.Unary(str(op), operand)
@@ -268,7 +274,7 @@ class StatementBuilder(Transformer):
         if any(ast.is_text(t) != is_string for t in targets):
             raise BasicError(31)
         if ast.is_text(value) != is_string:
-            raise BasicError(19 if is_string else 6)
+            raise BasicError(19 if is_string else (18 if isinstance(value, ast.StrRef) else 6))
         return ast.Let(tuple(targets), value, keyword)
 
     # -- output --------------------------------------------------------------------
@@ -393,8 +399,8 @@ class StatementBuilder(Transformer):
     def line_list(self, *numbers_):
         return [_int(n) for n in numbers_]
 
-    def return_stmt(self, _):
-        return ast.Return()
+    def return_stmt(self, _, value=None):
+        return ast.Return(value)
 
     def if_stmt(self, _, condition, _then, line):
         return ast.If(_string_value(condition), _int(line))

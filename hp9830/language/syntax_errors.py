@@ -60,6 +60,14 @@ def diagnose(text: str, err: UnexpectedInput, parses) -> int:
         return 5
     if keyword == "DEF":
         return _def_error(text, pos, expected)
+    if keyword == "MAT":
+        code = _mat_error(text, pos, expected)
+        if code:
+            return code
+    if keyword == "IF" and re.match(r"IF[A-Z]\$(\[[^]]*\])?$", text[:pos]) and text[pos:pos + 4] == "THEN":
+        return 70                        # a string where IF needs a relation
+    if keyword == "ENTER" and text.startswith("FOR", pos):
+        return 16
     if keyword == "DATA":
         return 7 if pos > 4 and text[pos - 1] not in ",A" and (text[pos - 1].isalnum() or text[pos - 1] in '."') else 23
     if keyword in ("READ", "INPUT") and (pos == len(keyword) or "NAME" in expected):
@@ -88,6 +96,18 @@ def diagnose(text: str, err: UnexpectedInput, parses) -> int:
     if "EQUAL" in expected and not operands:
         return 31
     return 6
+
+
+def _mat_error(text: str, pos: int, expected: set[str]) -> int | None:
+    """MAT X=...: a missing '=' is 30; after '=' a term that is neither a matrix nor a
+    function or '(k)' is 15; an operator MAT has no form for is 31."""
+    if "EQUAL" in expected and re.match(r"MAT[A-Z][0-9]?$", text[:pos]):
+        return 30
+    if re.match(r"MAT[A-Z]=$", text[:pos]):
+        return 15
+    if re.match(r"MAT[A-Z]=[A-Z]$", text[:pos]) and text[pos:pos + 1] in "/^\u2191":
+        return 31
+    return None
 
 
 LEGAL = set("ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789.\"$()[]+-*/^\u2191=#<>,;")

@@ -57,11 +57,13 @@ class Compiler:
         return lambda: pos
 
     def statement(self, index: int, st) -> Op:
+        method = getattr(self, "_" + type(st).__name__.lower(), None)
+        if method is not None:
+            return method(index, st)
         rom = ROM_STATEMENTS.get(type(st))
-        if rom is not None:
-            return rom(self, index, st)
-        method = getattr(self, "_" + type(st).__name__.lower())
-        return method(index, st)
+        if rom is None:
+            raise BasicError(5)             # a statement of a ROM this machine lacks
+        return rom(self, index, st)
 
     # -- no-ops at run time -------------------------------------------------------------
     def _noop(self, index, st) -> Op:
@@ -132,6 +134,8 @@ class Compiler:
             v = item.value
             if isinstance(v, ast.Tab):
                 out.append(("tab", self.x.number(v.column), item.separator))
+            elif isinstance(v, ast.PrintControl):
+                out.append((v.kind, self.x.number(v.arg), item.separator))
             elif ast.is_text(v):
                 out.append(("str", self.x.text(v), item.separator))
             else:
@@ -150,11 +154,18 @@ class Compiler:
 
     def _write(self, index, st: ast.Write) -> Op:
         select = self.x.number(st.select_code)
-        values = [self.x.text(i) if ast.is_text(i) else self.x.number(i)
-                  for i in st.items]
+        values = [self.x.text(i) if ast.is_text(i) else self.write_control(i)
+                  if isinstance(i, ast.PrintControl) else self.x.number(i) for i in st.items]
         spec = self.format_spec(st.format_line)
         m = self.m
         return lambda: m.write(select(), spec(), [v() for v in values])
+
+    def write_control(self, item: ast.PrintControl) -> Callable[[], str]:
+        """WBYTE n (SPA n) in a WRITE list: the byte (the blanks) as text."""
+        value = self.x.number(item.arg)
+        if item.kind == "WBYTE":
+            return lambda: chr(int(value()) & 0xFF)
+        return lambda: " " * max(0, int(value()))
 
     def format_spec(self, line: Optional[int]):
         if line is None:

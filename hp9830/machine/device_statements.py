@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 from decimal import Decimal
+from typing import Callable
 
 from ..devices.keyboard import ScriptError, StopPressed
 from ..devices.lettering import display_form
@@ -17,6 +18,10 @@ from ..numbers import constant
 
 
 PRINTER_SELECT_CODE = 15
+
+#: PRINT items of the plug-in ROMs (SPA, LIN, WBYTE): ``f(layout, value)`` acts on the line
+#: being built (``hp9830.roms.extended_io`` fills it)
+PRINT_CONTROLS: dict[str, Callable[[PrintLayout, Decimal], None]] = {}
 
 
 class KeyboardWait(Exception):
@@ -39,6 +44,8 @@ class DeviceStatements:
                 layout.number(format_number(v, fmt))
             elif kind == "str":
                 layout.string(value())
+            elif kind in PRINT_CONTROLS:
+                PRINT_CONTROLS[kind](layout, value())
             else:
                 column = value()
                 layout.tab(int(column) if column > 0 else 0)

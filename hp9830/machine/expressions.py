@@ -23,6 +23,12 @@ from .state import MachineState
 Num = Callable[[], Decimal]
 Text = Callable[[], str]
 
+#: the plug-in ROMs' numeric functions of one or two arguments, by name (OCT, ROT ...):
+#: ``f(machine, x)`` or ``f(machine, x, y)`` -> Decimal (``hp9830.roms`` fills it)
+ROM_FUNCTIONS: dict[str, Callable[..., Decimal]] = {}
+#: compile functions for the ROMs' own expression nodes, by AST class (FC"NAME" ...)
+ROM_EXPRESSIONS: dict[type, Callable[["ExpressionCompiler", object], Num]] = {}
+
 
 class ExpressionCompiler:
     def __init__(self, machine: MachineState) -> None:
@@ -32,7 +38,10 @@ class ExpressionCompiler:
     def number(self, node) -> Num:
         method = getattr(self, "_" + type(node).__name__.lower(), None)
         if method is None:
-            raise BasicError(6)
+            rom = ROM_EXPRESSIONS.get(type(node))
+            if rom is None:
+                raise BasicError(6)
+            return rom(self, node)
         return method(node)
 
     def _num(self, node: ast.Num) -> Num:
@@ -91,11 +100,24 @@ class ExpressionCompiler:
 
     def _call(self, node: ast.Call) -> Num:
         arg = self.number(node.arg)
+        m = self.m
+        if node.func in ROM_FUNCTIONS:
+            rom = ROM_FUNCTIONS[node.func]
+            return lambda: rom(m, arg())
         a = self.m.arith
         f = {"SIN": a.sin, "COS": a.cos, "TAN": a.tan, "ATN": a.atn, "EXP": a.exp,
              "LOG": a.log, "LGT": a.lgt, "SQR": a.sqr, "ABS": a.abs_, "INT": a.int_,
              "SGN": a.sgn, "RND": a.rnd}[node.func]
         return lambda: f(arg())
+
+    def _call2(self, node: ast.Call2) -> Num:
+        left, right = self.number(node.left), self.number(node.right)
+        m, f = self.m, ROM_FUNCTIONS[node.func]
+        return lambda: f(m, left(), right())
+
+    def _res(self, node: ast.Res) -> Num:
+        m = self.m
+        return lambda: m.res
 
     def _fncall(self, node: ast.FnCall) -> Num:
         arg = self.number(node.arg)
@@ -105,20 +127,20 @@ class ExpressionCompiler:
         return lambda: self.m.matrices.det(node.matrix)
 
     def _strlen(self, node: ast.StrLen) -> Num:
-        var = self.m.string_var(node.var)
-        return lambda: Decimal(len(var().text()))
+        text = self.text(node.var)
+        return lambda: Decimal(len(text()))
 
     def _strpos(self, node: ast.StrPos) -> Num:
-        hay, needle = self.m.string_var(node.var), self.m.string_var(node.pattern)
+        hay, needle = self.text(node.var), self.text(node.pattern)
 
         def pos() -> Decimal:
-            pattern = needle().text()
-            return Decimal(hay().text().find(pattern) + 1) if pattern else ZERO
+            pattern = needle()
+            return Decimal(hay().find(pattern) + 1) if pattern else ZERO
         return pos
 
     def _strval(self, node: ast.StrVal) -> Num:
-        var = self.m.string_var(node.var)
-        return lambda: leading_number(var().text())
+        text = self.text(node.var)
+        return lambda: leading_number(text())
 
     # -- strings ----------------------------------------------------------------------------
     def text(self, node) -> Text:

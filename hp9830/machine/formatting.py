@@ -128,6 +128,7 @@ class PrintLayout:
         self._line = ""
         self._number_start: int | None = None
         self._number_length = 0
+        self._held = False
 
     @property
     def pending(self) -> str:
@@ -140,6 +141,7 @@ class PrintLayout:
         return len(self._line)
 
     def _place(self, text: str) -> int:
+        self._held = False
         if self._line and len(self._line) + len(text) > self.width:
             self._emit(self._line)
             self._line = ""
@@ -167,8 +169,16 @@ class PrintLayout:
         self._pad_to(min(column, self.width))
         self._number_start = None
 
+    def hold_separator(self) -> None:
+        """The separator after this item does not move the carriage (SPA, LIN)."""
+        self._held = True
+
     def separator(self, sep: str) -> None:
         """',' moves to the next 15-column zone start; ';' or '' pads a number's field."""
+        if self._held:
+            self._held = False
+            self._number_start = None
+            return
         if sep == ",":
             self._pad_to(-(-len(self._line) // self.ZONE) * self.ZONE)
         elif sep in (";", ""):
@@ -181,6 +191,7 @@ class PrintLayout:
     def end(self, open_: bool) -> None:
         """End of the statement: emit the line unless it ended with a separator (``open_``)."""
         self._number_start = None
+        self._held = False
         if not open_:
             self._emit(self._line)
             self._line = ""

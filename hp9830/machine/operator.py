@@ -10,10 +10,9 @@ from typing import Optional
 
 from ..language import ast
 from ..language.entry import squeeze
-from ..language.listing import list_line
-from ..language.parser import enter_line, parse_statement
+from ..language.parser import parse_statement
+from ..language.rom_builders import parse_command
 from .compiler import ROM_STATEMENTS, Compiler
-from .memory import free_words_after_run
 from .errors import BasicError
 from ..numbers import RND_SEED
 from .state import Halt
@@ -100,21 +99,9 @@ class OperatorPanel:
         """A typed command or keyboard-mode statement after EXECUTE."""
         typed = squeeze(text)
         self.display.type_keys(text.strip())
-        if typed == "LIST":
-            self.list_program()
-            return None
-        if typed == "RUN":
-            return self.restart()
-        if typed.startswith("CONT"):
-            return self.cont(halt, typed[4:])
-        if typed in ("SECURE", "SEC"):
-            self.program.secured.update(self.program.lines)
-            return None
-        if typed == "SCRATCH":
-            self.program.lines.clear()
-            self.lines = []
-            self.ops = []
-            return None
+        command = parse_command(typed)
+        if command is not None:
+            return self.command_typed(command, halt)
         if typed:
             self.keyboard_statement(typed)
         return None
@@ -145,17 +132,4 @@ class OperatorPanel:
         """END OF LINE: a numbered line is stored after the entry check (a bare number
         deletes its line); a refused line shows the machine's error."""
         self.display.type_keys(text.strip())
-        refused = len(self.program.entry_errors)
-        enter_line(self.program, text)
-        if len(self.program.entry_errors) > refused:
-            self.display.show(self.program.entry_errors[-1].message())
-        else:
-            self.display.show("")
-
-    def list_program(self) -> None:
-        secured = getattr(self.program, "secured", set())
-        listed = [f"{line.number} *" if line.number in secured else list_line(line)
-                  for line in self.program.ordered()]
-        for text in [""] + listed + [""]:
-            self.printer.print_line(text, echo=False)     # the display stays blank during LIST
-        self.display.show(str(free_words_after_run(self)))
+        self.type_line(text)

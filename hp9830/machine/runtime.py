@@ -16,6 +16,7 @@ from ..devices.keyboard import Keyboard, ScriptError, StopPressed
 from ..devices.printer import Printer
 from ..language import ast
 from ..language.parser import Program
+from .commands import Commands
 from .compiler import Compiler, Stop
 from .device_statements import DeviceStatements, KeyboardWait
 from .errors import BasicError
@@ -38,7 +39,7 @@ class RunLimit(Exception):
     """The step or time limit stopped a runaway program."""
 
 
-class Machine(OperatorPanel, DeviceStatements):
+class Machine(OperatorPanel, DeviceStatements, Commands):
     """The 9830A mainframe with its display, printer, keyboard and (on demand) plotter."""
 
     def __init__(self, program: Program, keyboard: Keyboard | None = None, plotter=None,
@@ -71,6 +72,12 @@ class Machine(OperatorPanel, DeviceStatements):
         self.single_step = False
         self.running = False                # a program is being carried out (INPUT included)
         self.halt: Halt | None = None       # the last halt, while the operator has the keyboard
+        #: TRACE: the range of lines whose execution is reported (None: NORMAL)
+        self.trace_range: tuple[int, int] | None = None
+        self.auto_number = None
+        self.prerun_error: BasicError | None = None
+        #: RES: the last result computed at the keyboard (0 at power-on)
+        self.res = Decimal(0)
         self.final_error: BasicError | None = None
         self.lines: list[ast.Line] = []
         self.ops: list = []
@@ -98,7 +105,13 @@ class Machine(OperatorPanel, DeviceStatements):
             st = line.statement
             if isinstance(st, ast.Def) and st.body is not None:
                 self._fns[st.letter] = (st.param, compiler.x.number(st.body))
-        self.ops = compiler.compile_all()
+        self.prerun_error = None
+        try:
+            self.ops = compiler.compile_all()
+        except BasicError as err:           # found when RUN prepares the program: no line
+            err.line = None
+            self.prerun_error = err
+            self.ops = []
         self.reset_run_state()
 
     def reset_run_state(self) -> None:
@@ -138,6 +151,11 @@ class Machine(OperatorPanel, DeviceStatements):
         if letter not in self._fns:
             raise BasicError(40)
         param, body = self._fns[letter]
+        return self.call_function(param, body, arg)
+
+    def call_function(self, param: str, body: Callable[[], Decimal], arg: Decimal) -> Decimal:
+        """A one-line function's body with its parameter bound to arg (the variable of the
+        same name outside is left as it was)."""
         saved = self.scalars.get(param)
         self.scalars[param] = arg
         self._fn_depth += 1
@@ -155,6 +173,9 @@ class Machine(OperatorPanel, DeviceStatements):
     # -- the run loop ---------------------------------------------------------------------------
     def execute(self, pc: int) -> Halt:
         """Run from statement ``pc`` until the machine halts (in the arithmetic unit's context)."""
+        if self.prerun_error is not None:
+            self.display.show(self.prerun_error.message())
+            return Halt("error", 0, None, self.prerun_error)
         with working_context():
             return self._execute(pc)
 
