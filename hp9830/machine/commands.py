@@ -36,8 +36,9 @@ class Commands:
         self.display.show("")
         typed = split_line(raw)
         number = typed.number
+        stored = False
         try:
-            self._store_or_execute(typed)
+            stored = self._store_or_execute(typed)
         except BasicError as err:
             err.line = err.line if err.line is not None else (
                 number if number is not None and 1 <= number <= MAX_LINE else None)
@@ -48,22 +49,25 @@ class Commands:
             code, line = _error_shown(self.display.text)
             self.program.entry_errors.append(EntryError(typed.typed, code, line))
             self.auto_number = None
-        elif self.auto_number is not None and typed.number is not None:
+        elif stored and self.auto_number is not None:
             self.auto_number = (typed.number + self.auto_number[1], self.auto_number[1])
 
-    def _store_or_execute(self, typed) -> None:
+    def _store_or_execute(self, typed) -> bool:
+        """True when a program line was stored."""
         if typed.text and typed.number is not None and typed.number > MAX_LINE and self.auto_number:
             raise BasicError(4)
         statement = parse_statement(typed.text) if typed.text else None
         if isinstance(statement, ast.Command):
             self.command_typed(statement, None)
-            return
+            return False
         if typed.number is None or not 1 <= typed.number <= MAX_LINE:
             raise BasicError(4)
         if statement is None:
             self.program.lines.pop(typed.number, None)
-            return
+            return False
         self.program.lines[typed.number] = ast.Line(typed.number, statement, typed.text)
+        self.trace_range = None             # a changed program is no longer traced
+        return True
 
     # -- the commands -----------------------------------------------------------------------
     def command_typed(self, cmd: ast.Command, halt) -> Optional[int]:
@@ -90,8 +94,10 @@ class Commands:
             self.auto_number = (start, args[1] if len(args) > 1 else 10)
         elif word == "TRACE":
             self.trace_range = (args[0], args[1] if len(args) > 1 else args[0]) if args else (1, MAX_LINE)
+            self.apply_trace()
         elif word == "NORMAL":
             self.trace_range = None
+            self.apply_trace()
         elif word == "RUN":
             return self.run_command(args[0] if args else None, halt)
         elif word == "CONT":
@@ -99,6 +105,25 @@ class Commands:
                 return self.cont(halt, cmd.text)
         # FETCH n shows line n for editing: nothing changes in the program
         return None
+
+    def apply_trace(self) -> None:
+        """TRACE [n[,m]]: each line of the range prints ``n:`` on a line of its own just
+        before it runs (the display shows it too); NORMAL ends it."""
+        span = self.trace_range
+        ops = []
+        for op, line in zip(self.plain_ops, self.lines):
+            if span is not None and span[0] <= line.number <= span[1]:
+                op = self._traced(op, line.number)
+            ops.append(op)
+        self.ops = ops
+
+    def _traced(self, op, number: int):
+        printer = self.printer
+
+        def traced():
+            printer.print_line(f"{number}:")
+            return op()
+        return traced
 
     def run_command(self, start: Optional[int], halt) -> Optional[int]:
         """RUN [n]: compile, clear the variables and start (at the first line >= n)."""
@@ -111,6 +136,7 @@ class Commands:
             self.display.show("RUN")
             self.execute(resume)
             return None
+        self.display.show("")
         return resume
 
     def scratch(self) -> None:

@@ -18,11 +18,19 @@ SMALL_INTEGER = Decimal("1E11")
 from .errors import BasicError
 from .expressions import ExpressionCompiler
 from .formatting import NumberFormat
+from .memory import FOR_WORKSPACE_WORDS, STATEMENT_WORKSPACE_WORDS
 from .storage import subscript
 
 from .state import MachineState
 
 Op = Callable[[], Optional[int]]
+
+
+def memory_overflow_at(position: int) -> BasicError:
+    """ERROR 2 reported in the line at ``position`` (the one that found no workspace)."""
+    err = BasicError(2)
+    err.position = position
+    return err
 
 
 class Stop(Exception):
@@ -246,12 +254,23 @@ class Compiler:
         if not st.lines:
             go = self.target(int(st.target.value))
 
+            needs = self.needs_workspace(int(st.target.value))
+
             def gosub() -> int:
                 dest = go()
                 m.gosub_stack.append(index + 1)
+                if needs and m.free_words() < STATEMENT_WORKSPACE_WORDS:
+                    raise memory_overflow_at(dest)
                 return dest
             return gosub
         return self.computed(st, gosub=True, index=index)
+
+    def needs_workspace(self, number: int) -> bool:
+        """Whether the line a GOSUB goes to needs expression workspace when it starts."""
+        pos = self.position.get(number)
+        return pos is not None and not isinstance(
+            self.lines[pos].statement, (ast.Gosub, ast.Goto, ast.Return, ast.Rem, ast.End,
+                                        ast.Stop, ast.Next, ast.Data, ast.Dim))
 
     def computed(self, st, gosub: bool, index: int) -> Op:
         selector = self.x.number(st.target)
@@ -313,6 +332,9 @@ class Compiler:
             integral = all(v == v.to_integral_value() and -SMALL_INTEGER < v < SMALL_INTEGER
                            for v in (start_value, lim, stp))
             frames.append((name, lim, stp, body, integral))
+            if m.free_words() < FOR_WORKSPACE_WORDS:
+                frames.pop()
+                raise BasicError(2)
             return None
         return for_loop
 
@@ -369,16 +391,24 @@ class Compiler:
         return end
 
     # -- ROM statements -------------------------------------------------------------------------
+    def declared(self, *names: str) -> None:
+        """A MAT statement's arrays must be dimensioned: RUN reports ERROR 38 otherwise."""
+        if any(name not in self.m.arrays for name in names):
+            raise BasicError(38)
+
     def _matread(self, index, st: ast.MatRead) -> Op:
+        self.declared(*(r.name for r in st.refs))
         refs = [(r.name, [self.x.number(d) for d in r.dims]) for r in st.refs]
         m = self.m
         return lambda: m.matrices.read(refs)
 
     def _matprint(self, index, st: ast.MatPrint) -> Op:
+        self.declared(*(name for name, _ in st.items))
         m = self.m
         return lambda: m.matrices.print(st.items)
 
     def _matassign(self, index, st: ast.MatAssign) -> Op:
+        self.declared(st.target, *st.operands)
         scalar = self.x.number(st.scalar) if st.scalar is not None else None
         dims = [self.x.number(d) for d in st.dims]
         m = self.m

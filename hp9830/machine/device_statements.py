@@ -39,6 +39,7 @@ class DeviceStatements:
         for kind, value, sep in items:
             if kind == "num":
                 v = value()
+                self.last_number = v
                 if before_number is not None:
                     before_number(layout)
                 layout.number(format_number(v, fmt))

@@ -231,6 +231,29 @@ def free_words(listing_lines: Iterable[str], simple: int = 0,
     return EMPTY_FREE_WORDS - program_words(listing_lines) - variable_words(simple, arrays, strings)
 
 
+#: stack words: a GOSUB return entry, a FOR frame (variable, limit, step, loop line)
+GOSUB_ENTRY_WORDS = 1
+FOR_FRAME_WORDS = 10
+#: free words a statement that evaluates an expression needs when it starts (runaway
+#: GOSUB: ``N=N+1`` fails with 25 free, runs with 26 -- rt3_gosub_runaway and probes with
+#: two GOSUBs per level and with a longer program); a FOR needs this many free after its
+#: frame is pushed (a runaway through FOR I=1 TO 2 / GOSUB stops in the FOR with 26 free)
+STATEMENT_WORKSPACE_WORDS = 26
+FOR_WORKSPACE_WORDS = 27
+
+
+def free_words_running(machine, program_words_: int) -> int:
+    """Free words while a program runs: the stored program and its DFC functions
+    (``program_words_``, counted when RUN prepared it), the variables so far, the GOSUB
+    and FOR stacks."""
+    arrays = [a.capacity for a in machine.arrays.values()]
+    strings = [s.size for s in machine.strings.values()]
+    return (EMPTY_FREE_WORDS - program_words_
+            - variable_words(len(machine.scalars), arrays, strings)
+            - GOSUB_ENTRY_WORDS * len(machine.gosub_stack)
+            - FOR_FRAME_WORDS * len(machine.for_stack))
+
+
 def free_words_after_run(machine) -> int:
     """What LIST leaves on the display: the free words, given the stored program and the
     variables the run created (``machine`` is a ``runtime.Machine``)."""

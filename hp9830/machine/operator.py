@@ -14,6 +14,7 @@ from ..language.parser import parse_statement
 from ..language.rom_builders import parse_command
 from .compiler import ROM_STATEMENTS, Compiler
 from .errors import BasicError
+from .formatting import format_number
 from ..numbers import RND_SEED
 from .state import Halt
 
@@ -120,10 +121,17 @@ class OperatorPanel:
         if not isinstance(st, KEYBOARD_STATEMENTS) and type(st) not in ROM_STATEMENTS:
             self.display.show(BasicError(3).message())
             return
+        self.last_number = None
         try:
-            Compiler(self).statement(0, st)()
+            compiler = Compiler(self)
+            compiler.statement(0, st)()
+            if isinstance(st, ast.Let) and not ast.is_text(st.targets[0]):
+                self.last_number = compiler.x.number(st.targets[0])()
+                self.display.show(format_number(self.last_number, self.number_format))
         except BasicError as e:
             self.display.show(BasicError(e.code).message())
+        if self.last_number is not None:    # RES: the last number the keyboard computed
+            self.res = self.last_number
         pending, self.arith.pending = self.arith.pending, None
         if pending is not None:      # a recoverable error: the message, then the value used
             self.display.show(f"{BasicError(pending.code).message()}  {self.display.text}")

@@ -26,6 +26,8 @@ from ..numbers import Arithmetic
 from ..numbers.value import working_context
 from .operator import OperatorPanel
 from .state import Halt
+from .memory import free_words_running, named_function_words, program_words
+from ..language.listing import list_line
 from .storage import NumArray, StrVar
 
 
@@ -76,6 +78,10 @@ class Machine(OperatorPanel, DeviceStatements, Commands):
         self.trace_range: tuple[int, int] | None = None
         self.auto_number = None
         self.prerun_error: BasicError | None = None
+        self.plain_ops: list = []
+        self.program_word_count = 0
+        #: the last number a PRINT/DISP item showed (RES after a keyboard statement)
+        self.last_number: Decimal | None = None
         #: RES: the last result computed at the keyboard (0 at power-on)
         self.res = Decimal(0)
         self.final_error: BasicError | None = None
@@ -107,12 +113,19 @@ class Machine(OperatorPanel, DeviceStatements, Commands):
                 self._fns[st.letter] = (st.param, compiler.x.number(st.body))
         self.prerun_error = None
         try:
-            self.ops = compiler.compile_all()
+            self.plain_ops = compiler.compile_all()
         except BasicError as err:           # found when RUN prepares the program: no line
             err.line = None
             self.prerun_error = err
-            self.ops = []
+            self.plain_ops = []
+        self.apply_trace()
+        self.program_word_count = (program_words(list_line(line) for line in self.lines)
+                                   + named_function_words(self))
         self.reset_run_state()
+
+    def free_words(self) -> int:
+        """Free words now (program, variables, GOSUB and FOR stacks)."""
+        return free_words_running(self, self.program_word_count)
 
     def reset_run_state(self) -> None:
         self.gosub_stack.clear()
@@ -223,7 +236,7 @@ class Machine(OperatorPanel, DeviceStatements, Commands):
         except BasicError as err:
             self.steps = steps
             arith.pending = None
-            err.line = lines[pc].number
+            err.line = lines[getattr(err, "position", pc)].number
             self.display.show(err.message())
             return Halt("error", 0, err.line, err)
         except StopPressed:

@@ -2,7 +2,8 @@
 
 The table lists the variables in the order of their first appearance; a simple variable
 prints as ``X``, an array as ``B[]``, a string as ``A$``; every appearance counts (``Z``
-three times for ``DFC "SQ"(Z)=Z*Z+1``).  The printout: two empty lines, then for each
+three times for ``DFC "SQ"(Z)=Z*Z+1``); a DEF FN function is listed as ``FNA``, a
+function called by name (``FC"SQ"``) and line numbers are not.  The printout: two empty lines, then for each
 variable a line (two blanks, the name in six columns, the line numbers in six-column
 fields, the last one four wide) followed by an empty line.
 """
@@ -13,8 +14,9 @@ from collections.abc import Iterator
 
 from ..language import ast
 
-#: line numbers on one printed line of the table (8 + 6 * 10 + ... stays within 72)
-PER_LINE = 10
+#: line numbers on one printed line of the table (8 + 6 * 11 - 2 = 72 columns); the
+#: next ones continue on a line that begins with eight blanks
+PER_LINE = 11
 
 
 def names_in(node) -> Iterator[str]:
@@ -41,7 +43,14 @@ def names_in(node) -> Iterator[str]:
             yield from names_in(part)
     elif isinstance(node, ast.Next):
         yield node.var
-    elif isinstance(node, (ast.Def, ast.DefName)):
+    elif isinstance(node, ast.Def):
+        yield "FN" + node.letter
+        yield node.param
+        yield from names_in(node.body)
+    elif isinstance(node, ast.FnCall):
+        yield "FN" + node.letter
+        yield from names_in(node.arg)
+    elif isinstance(node, ast.DefName):
         yield node.param
         yield from names_in(node.body)
     elif isinstance(node, ast.MatAssign):

@@ -1,0 +1,3 @@
+10 PRINT "A"
+20 MAT A=ZER
+30 END
