@@ -66,7 +66,20 @@ def test_constants_take_words_by_significant_digits() -> None:
     assert significant_digits("1.5E+01") == 2
     assert significant_digits("0") == 1
     assert [constant_words(c) for c in ("5", "900", "0.5", "1E-99", "15", "12345", "123456", "9.99999999999E+99")] \
-        == [1, 1, 1, 1, 2, 2, 3, 4]
+        == [1, 1, 1, 1, 1, 1, 3, 4]
+    assert constant_words("1.5") == 2
+
+
+def test_line_costs_measured_by_deleting_lines_one_by_one() -> None:
+    """Firmware probe (tests/oracle/lang_mem2): LIST's free words after each DELETE."""
+    assert line_words("100 MAT PRINT A,B") == 4                  # MAT PRINT is one word
+    assert line_words("220 MAT READ A[2,2]") == 8
+    assert line_words("620 RETURN 100") == 5                     # its value is not packed
+    assert line_words("630 GOSUB 100 OF 2") == 7
+    assert line_words("290 IF A$<B$ THEN 100") == 7              # the second string its own word
+    assert line_words("540 WRITE (15,100)WBYTE65") == 10         # small integers: one word
+    assert line_words("650 REM ABCDEFGHIJ") == line_words("660 REM ABCDEFGHI") == 8
+    assert line_words("670 FORMAT F5.1,F6.2") == 12
 
 
 def test_fn_is_an_operator_word_only_inside_an_expression() -> None:
@@ -76,8 +89,8 @@ def test_fn_is_an_operator_word_only_inside_an_expression() -> None:
 
 def test_variables_and_empty_memory() -> None:
     assert variable_words(1, [], []) == 6
-    assert variable_words(0, [12], []) == 50
-    assert variable_words(2, [3, 4], [10]) == 12 + 14 + 18 + 7
+    assert variable_words(0, [12], []) == 52
+    assert variable_words(2, [3, 4], [10]) == 12 + 16 + 20 + 8
     assert free_words([]) == EMPTY_FREE_WORDS
     assert program_words(["10 PRINT \"A\"", "20 END "]) == line_words('10 PRINT "A"') + 3
 

@@ -88,8 +88,11 @@ from .program_words import ProgramWordsError, encode_line
 LINE_HEADER_WORDS = 2
 STRING_LITERAL_HEADER_WORDS = 1
 VARIABLE_HEADER_WORDS = 2
+ARRAY_HEADER_WORDS = 4
 NUMBER_WORDS = 4
-STRING_VARIABLE_HEADER_WORDS = 2
+STRING_VARIABLE_HEADER_WORDS = 3
+#: a function defined by name (DFC) takes this many words when RUN prepares the program
+NAMED_FUNCTION_WORDS = 4
 LINE_REFERENCE_WORDS = 1
 EMPTY_FREE_WORDS = 15067
 
@@ -109,7 +112,11 @@ def significant_digits(literal: str) -> int:
 
 
 def constant_words(literal: str) -> int:
-    """Value words of a numeric constant (the marker rides in the operator word before it)."""
+    """Value words of a numeric constant (the marker rides in the operator word before it).
+    An integer below 32768 is one word (``15``, ``65``, ``255``: firmware memory probes of
+    ``WRITE (15,...)``, ``WBYTE65``, ``DIM C$[255]``)."""
+    if literal.isdigit() and int(literal) < 32768:
+        return 1
     return 1 + math.ceil((significant_digits(literal) - 1) / 4)
 
 
@@ -169,26 +176,48 @@ def _tokens(statement: str) -> list[tuple[str, str]]:
     return out
 
 
+_RELATIONS = {"=", "#", "<", ">", "<=", ">=", "<>"}
+
+
+def format_words(text: str) -> int:
+    """Words of a FORMAT line's specification: four for each field (``F5.1``: a code, the
+    width, the point, the decimals; firmware probe ``FORMAT F5.1,F6.2`` = 12 words in all),
+    one for each comma, a literal as a string."""
+    words = 0
+    for item in text.split(","):
+        words += STRING_LITERAL_HEADER_WORDS + math.ceil(len(item.strip('"')) / 2) if item.startswith('"') else 4
+    return words + text.count(",") if text else 0
+
+
 def line_words(listed_line: str) -> int:
     """Words one stored line occupies, from its LIST text (``'20 X=1.5E+01'``)."""
     m = _LINE.match(listed_line)
     if not m:
         raise ValueError(f"not a listed program line: {listed_line!r}")
     tokens = _tokens(m.group(2))
+    if tokens[:2] in ([("op", "MAT"), ("op", "READ")], [("op", "MAT"), ("op", "PRINT")]):
+        tokens = tokens[1:]                 # MAT READ and MAT PRINT are one word
     words = LINE_HEADER_WORDS
     operand_slot_free = False
     if tokens and tokens[0][0] != "op":
         words += 1                          # the implied LET word
         operand_slot_free = True
-    for kind, text in tokens:
+    first = tokens[0][1] if tokens else ""
+    computed = first in ("GOTO", "GOSUB") and ("op", "OF") in tokens
+    for k, (kind, text) in enumerate(tokens):
         if kind == "op":
             words += 1
-            operand_slot_free = True
+            # the value of RETURN and the selector of GOTO/GOSUB ... OF, and a string
+            # compared in IF, take a word of their own
+            operand_slot_free = not (k == 0 and (first == "RETURN" or computed) and k + 1 < len(tokens)
+                                     and tokens[k + 1][0] in ("num", "ref")) and not (
+                first == "IF" and text in _RELATIONS and k + 1 < len(tokens)
+                and tokens[k + 1][1].endswith("$"))
         elif kind == "str":
             words += STRING_LITERAL_HEADER_WORDS + math.ceil(len(text) / 2)
             operand_slot_free = False
         elif kind == "text":
-            words += math.ceil((len(text) + 1) / 2)
+            words += math.ceil(len(text) / 2) if first == "REM" else format_words(text)
             operand_slot_free = False
         else:
             if not operand_slot_free:
@@ -220,7 +249,7 @@ def variable_words(simple: int, arrays: Sequence[int] = (), strings: Sequence[in
     """Words taken by the run's variables: count of simple numeric variables,
     element counts of the arrays, declared lengths of the string variables."""
     numeric = simple * (VARIABLE_HEADER_WORDS + NUMBER_WORDS)
-    numeric += sum(VARIABLE_HEADER_WORDS + NUMBER_WORDS * n for n in arrays)
+    numeric += sum(ARRAY_HEADER_WORDS + NUMBER_WORDS * n for n in arrays)
     text = sum(STRING_VARIABLE_HEADER_WORDS + math.ceil(n / 2) for n in strings)
     return numeric + text
 
@@ -249,7 +278,8 @@ def free_words_running(machine, program_words_: int) -> int:
     arrays = [a.capacity for a in machine.arrays.values()]
     strings = [s.size for s in machine.strings.values()]
     return (EMPTY_FREE_WORDS - program_words_
-            - variable_words(len(machine.scalars), arrays, strings)
+            - stored_variable_words(len(machine.scalars), arrays, strings)
+            - named_function_words(machine)
             - GOSUB_ENTRY_WORDS * len(machine.gosub_stack)
             - FOR_FRAME_WORDS * len(machine.for_stack))
 
@@ -260,8 +290,19 @@ def free_words_after_run(machine) -> int:
     lines = machine.program.ordered()
     arrays = [a.capacity for a in machine.arrays.values()]
     strings = [s.size for s in machine.strings.values()]
-    stored = sum(_stored_line_words(list_line(line), getattr(line, "typed", "")) for line in lines)
-    return EMPTY_FREE_WORDS - stored - stored_variable_words(len(machine.scalars), arrays, strings)
+    return (EMPTY_FREE_WORDS - stored_program_words(lines)
+            - stored_variable_words(len(machine.scalars), arrays, strings) - named_function_words(machine))
+
+
+def stored_program_words(lines) -> int:
+    """The stored program's words (its exact stored form where known, else the model)."""
+    return sum(_stored_line_words(list_line(line), getattr(line, "typed", "")) for line in lines)
+
+
+def named_function_words(machine) -> int:
+    """The words the run's DFC functions take (fitted to ee3_ap1's free words: 4 each)."""
+    return NAMED_FUNCTION_WORDS * sum(1 for line in getattr(machine, "lines", ())
+                                      if type(line.statement).__name__ == "DefName")
 
 
 #: what the run's variables take beside the exact stored program, measured on the firmware

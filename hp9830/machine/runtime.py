@@ -26,8 +26,7 @@ from ..numbers import Arithmetic
 from ..numbers.value import working_context
 from .operator import OperatorPanel
 from .state import Halt
-from .memory import free_words_running, named_function_words, program_words
-from ..language.listing import list_line
+from .memory import free_words_running, named_function_words, stored_program_words
 from .storage import NumArray, StrVar
 
 
@@ -118,8 +117,11 @@ class Machine(OperatorPanel, DeviceStatements, Commands):
             err.line = None
             self.prerun_error = err
             self.plain_ops = []
+            self.lines = []                 # nothing was allocated for the run
+            self.arrays.clear()
+            self.strings.clear()
         self.apply_trace()
-        self.program_word_count = (program_words(list_line(line) for line in self.lines)
+        self.program_word_count = (stored_program_words(self.lines)
                                    + named_function_words(self))
         self.reset_run_state()
 
