@@ -204,8 +204,10 @@ def test_products_are_rounded_half_up():
     ("10 DIM A[2,2]\n20 MAT A=IDN\n30 MAT A=A*A\n40 END", "ERROR 31 IN LINE 30"),
     ("10 DIM A[2,2]\n20 MAT A=IDN\n30 MAT A=TRN(A)\n40 END", "ERROR 31 IN LINE 30"),
     ("10 DIM A[2,2],D[2,2]\n20 MAT A=(3)*D\n30 END", "ERROR 41 IN LINE 20"),
-    ("10 DIM A[2,2]\n20 MAT Z=ZER\n30 END", "ERROR 41 IN LINE 20"),
-    ("10 DIM A[2,2]\n20 MAT PRINT Z\n30 END", "ERROR 41 IN LINE 20"),
+    # an undeclared array in a MAT statement: ERROR 38 when RUN prepares the program, on
+    # this machine with the Advanced Programming ROMs (firmware case tests/oracle/lang_prerun)
+    ("10 DIM A[2,2]\n20 MAT Z=ZER\n30 END", "ERROR 38"),
+    ("10 DIM A[2,2]\n20 MAT PRINT Z\n30 END", "ERROR 38"),
     ("10 DIM A[2,3],B[2,2]\n20 MAT A=CON\n30 MAT B=INV(A)\n40 END", "ERROR 66 IN LINE 30"),
     ("10 DIM A[2,3]\n20 MAT A=CON\n30 PRINT DET(A)\n40 END", "ERROR 66 IN LINE 30"),
     ("10 DIM A[2,3]\n20 MAT A=IDN\n30 END", "ERROR 66 IN LINE 20"),

@@ -177,6 +177,9 @@ def _tokens(statement: str) -> list[tuple[str, str]]:
 
 
 _RELATIONS = {"=", "#", "<", ">", "<=", ">=", "<>"}
+#: statements whose constant operand takes a word of its own (``RETURN 100`` 5 words,
+#: lang_mem2; ``FLOAT 11`` 5 words, lit_parse), unlike WAIT, DUP, SCROLLL (ee3_ap1)
+_UNPACKED_VALUE = {"RETURN", "FIXED", "FLOAT"}
 
 
 def format_words(text: str) -> int:
@@ -209,7 +212,7 @@ def line_words(listed_line: str) -> int:
             words += 1
             # the value of RETURN and the selector of GOTO/GOSUB ... OF, and a string
             # compared in IF, take a word of their own
-            operand_slot_free = not (k == 0 and (first == "RETURN" or computed) and k + 1 < len(tokens)
+            operand_slot_free = not (k == 0 and (first in _UNPACKED_VALUE or computed) and k + 1 < len(tokens)
                                      and tokens[k + 1][0] in ("num", "ref")) and not (
                 first == "IF" and text in _RELATIONS and k + 1 < len(tokens)
                 and tokens[k + 1][1].endswith("$"))

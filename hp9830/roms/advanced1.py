@@ -20,12 +20,14 @@ from ..machine.expressions import ROM_EXPRESSIONS, ROM_FUNCTIONS, ExpressionComp
 
 
 def oct_(machine, value: Decimal) -> Decimal:
-    """OCT: the decimal digits of the integer part read as octal digits."""
+    """OCT: the decimal digits of the integer part read as octal digits, as a 16-bit word
+    (``OCT 177777`` is -1); a digit 8 or 9, or more than 16 bits, is ERROR 4."""
     negative = value < 0
     digits = str(abs(value).to_integral_value(rounding=ROUND_DOWN))
-    if any(d in "89" for d in digits):
-        raise BasicError(4)                 # not an octal integer
-    result = Decimal(int(digits, 8))
+    if any(d in "89" for d in digits) or int(digits, 8) > 0xFFFF:
+        raise BasicError(4)                 # not an octal word
+    word = int(digits, 8)
+    result = Decimal(word - 0x10000 if word & 0x8000 else word)
     return -result if negative else result
 
 
