@@ -28,3 +28,10 @@ OPERAND_KEYWORDS: tuple[str, ...] = (
 def longest_first(words) -> tuple[str, ...]:
     """The words ordered so that a longer one is tried before its prefix (GOSUB, GOTO, GO)."""
     return tuple(sorted(set(words), key=len, reverse=True))
+
+
+#: the words of the Extended I/O and Advanced Programming I ROMs
+ROM_KEYWORDS: tuple[str, ...] = (
+    "ENTER", "OUTPUT", "CMD", "STAT", "RBYTE", "ROT", "INOR", "BIAND", "SPA", "LIN", "WBYTE",
+    "BEEP", "SCROLLL", "SCROLLR", "TRANSFER", "LOWCASE", "HIGHCASE", "DFC", "DUP", "OCT", "FC",
+)

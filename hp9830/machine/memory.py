@@ -81,7 +81,7 @@ import math
 import re
 from collections.abc import Iterable, Sequence
 
-from ..language.keywords import OPERAND_KEYWORDS, STATEMENT_KEYWORDS, longest_first
+from ..language.keywords import OPERAND_KEYWORDS, ROM_KEYWORDS, STATEMENT_KEYWORDS, longest_first
 from ..language.listing import list_line
 from .program_words import ProgramWordsError, encode_line
 
@@ -92,7 +92,7 @@ ARRAY_HEADER_WORDS = 4
 NUMBER_WORDS = 4
 STRING_VARIABLE_HEADER_WORDS = 3
 #: a function defined by name (DFC) takes this many words when RUN prepares the program
-NAMED_FUNCTION_WORDS = 4
+NAMED_FUNCTION_WORDS = 3
 LINE_REFERENCE_WORDS = 1
 EMPTY_FREE_WORDS = 15067
 
@@ -238,10 +238,18 @@ def program_words(listing_lines: Iterable[str]) -> int:
     return sum(line_words(line) for line in listing_lines)
 
 
+#: keywords whose lines are counted by the model (``line_words``), which the firmware's
+#: per-line probe pins, rather than by the stored-form encoder: the plug-in ROMs' words,
+#: RES, and the computed GOTO/GOSUB (OF)
+_MODEL_COUNTED = set(ROM_KEYWORDS) | {"RES", "OF", "MAT"}
+
+
 def _stored_line_words(listed: str, typed: str = "") -> int:
     """A stored line's words: the length of its stored form (``program_words``, exact
     where that form is known; the constants' digits as typed), else the model's count."""
     number, _, statement = listed.partition(" ")
+    if any(kind == "op" and text in _MODEL_COUNTED for kind, text in _tokens(statement)):
+        return line_words(listed)           # measured on the firmware line by line (lang_mem2)
     try:
         return len(encode_line(int(number), statement, typed))
     except (ProgramWordsError, ValueError):
@@ -282,7 +290,6 @@ def free_words_running(machine, program_words_: int) -> int:
     strings = [s.size for s in machine.strings.values()]
     return (EMPTY_FREE_WORDS - program_words_
             - stored_variable_words(len(machine.scalars), arrays, strings)
-            - named_function_words(machine)
             - GOSUB_ENTRY_WORDS * len(machine.gosub_stack)
             - FOR_FRAME_WORDS * len(machine.for_stack))
 
@@ -303,7 +310,7 @@ def stored_program_words(lines) -> int:
 
 
 def named_function_words(machine) -> int:
-    """The words the run's DFC functions take (fitted to ee3_ap1's free words: 4 each)."""
+    """The words the run's DFC functions take (fitted to ee3_ap1's free words: 3 each)."""
     return NAMED_FUNCTION_WORDS * sum(1 for line in getattr(machine, "lines", ())
                                       if type(line.statement).__name__ == "DefName")
 
