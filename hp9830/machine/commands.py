@@ -102,7 +102,10 @@ class Commands:
             return self.run_command(args[0] if args else None, halt)
         elif word == "CONT":
             if halt is not None:
-                return self.cont(halt, cmd.text)
+                resume = self.cont(halt, cmd.text)
+                if resume is not None and not self.display.text.startswith("ERROR"):
+                    self.display.show("")   # the program goes on: the echo is gone
+                return resume
         # FETCH n shows line n for editing: nothing changes in the program
         return None
 
