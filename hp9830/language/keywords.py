@@ -13,6 +13,11 @@ STATEMENT_KEYWORDS: tuple[str, ...] = (
     "BEEP", "SCROLLL", "SCROLLR", "TRANSFER", "LOWCASE", "HIGHCASE", "DFC", "DUP",
 )
 
+#: the cassette's statements (their own syntax: ``language/cassette_syntax.py``)
+CASSETTE_KEYWORDS: tuple[str, ...] = (
+    "STORE", "LOAD", "MARK", "FIND", "REWIND", "TLIST", "LINK", "MERGE", "SECURE",
+)
+
 #: words inside statements: separators, MAT operations, operators and functions
 OPERAND_KEYWORDS: tuple[str, ...] = (
     "THEN", "TO", "STEP", "OF", "ZER", "CON", "IDN", "INV", "TRN", "AND", "OR", "NOT",

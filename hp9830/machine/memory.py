@@ -81,7 +81,8 @@ import math
 import re
 from collections.abc import Iterable, Sequence
 
-from ..language.keywords import OPERAND_KEYWORDS, ROM_KEYWORDS, STATEMENT_KEYWORDS, longest_first
+from ..language.keywords import (CASSETTE_KEYWORDS, OPERAND_KEYWORDS, ROM_KEYWORDS,
+                                 STATEMENT_KEYWORDS, longest_first)
 from ..language.listing import list_line
 from .program_words import ProgramWordsError, encode_line
 
@@ -97,7 +98,7 @@ LINE_REFERENCE_WORDS = 1
 EMPTY_FREE_WORDS = 15067
 
 # Words the tokeniser knows, longest first so that e.g. GOSUB wins over GO.
-KEYWORDS: tuple[str, ...] = longest_first(STATEMENT_KEYWORDS + OPERAND_KEYWORDS)
+KEYWORDS: tuple[str, ...] = longest_first(STATEMENT_KEYWORDS + CASSETTE_KEYWORDS + OPERAND_KEYWORDS)
 _TEXT_STATEMENTS = ("REM", "FORMAT")
 _LINE_REFERENCE_AFTER = {"GOTO", "GOSUB", "THEN", "OF"}
 _NUMBER = re.compile(r"(\d+\.?\d*|\.\d+)(E[+-]?\d+)?")
