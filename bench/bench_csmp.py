@@ -1,12 +1,18 @@
 """Time the orbiter's 180 s run (deck start, AFGEN extrapolate, deck TIMER) per method.
 
-Prints the best of five wall-clock times for model building plus integration plus the
-sampled outputs, and the ratio to the 0.5 s target.  Run: ``python bench/bench_csmp.py``.
+Prints the best of five wall-clock times (one for the slower methods) for model building
+plus integration plus the sampled outputs, and the ratio to the 0.5 s target.
+
+Run: ``python bench/bench_csmp.py [--deck FILE] [--methods M ...] [--repeat N]`` from any
+folder (the deck defaults to the repository's ``programs/ORBITER.csmp``).
 """
 from __future__ import annotations
 
+import argparse
+import sys
 import time
 import warnings
+from pathlib import Path
 
 from hp9830.csmp import blocks
 from hp9830.csmp.deck import read_deck
@@ -14,6 +20,8 @@ from hp9830.csmp.orbiter import orbiter_model
 from hp9830.csmp.simulate import simulate
 
 TARGET = 0.5
+DECK = Path(__file__).resolve().parents[1] / "programs" / "ORBITER.csmp"
+METHODS = ("LSODA", "BDF", "Radau", "RK4")
 
 
 def best_of(n: int, method: str, deck) -> tuple[float, int]:
@@ -29,14 +37,26 @@ def best_of(n: int, method: str, deck) -> tuple[float, int]:
     return best, nfev
 
 
-def main() -> None:
-    deck = read_deck("programs/ORBITER.csmp")
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--deck", type=Path, default=DECK, help=f"CSMP deck ({DECK.name})")
+    parser.add_argument("--methods", nargs="+", choices=METHODS, default=list(METHODS),
+                        help="integration methods to time (all)")
+    parser.add_argument("--repeat", type=int, default=None,
+                        help="runs per method, the best counts (5 for LSODA, 1 for the others)")
+    args = parser.parse_args(argv)
+    deck = read_deck(str(args.deck))
     print(f"orbiter 180 s run, OUTDEL {deck.timer['OUTDEL']} s; target {TARGET} s")
-    for method in ("LSODA", "BDF", "Radau", "RK4"):
-        seconds, nfev = best_of(5 if method == "LSODA" else 1, method, deck)
+    for method in args.methods:
+        repeat = args.repeat or (5 if method == "LSODA" else 1)
+        seconds, nfev = best_of(repeat, method, deck)
         print(f"{method:6s} {seconds:7.3f} s  {nfev:6d} evaluations  ratio to target "
               f"{seconds / TARGET:5.2f}")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        sys.exit(main())
+    except BrokenPipeError:  # output piped into head and the like
+        sys.exit(0)

@@ -7,21 +7,33 @@
 * the ports' inputs ``programs/basmat/*.txt`` and ``programs/rtresp/*.txt`` go through
   ``hp9830 basmat`` / ``hp9830 rtresp`` into ``outputs/basmat/STEM.txt``, ``.json``
   (basmat also ``.data.txt``, rtresp step inputs also ``.derivative.txt``);
-* decks ``programs/*.csmp`` go through ``hp9830 csmp --report`` into ``outputs/STEM/`` (lower case);
+* decks ``programs/*.csmp`` go through ``hp9830 csmp --report`` into ``outputs/STEM/``
+  (lower case), one process per part of the report;
 * the root-locus sweeps (Figure 7-9) go to ``outputs/rootlocus/``;
-* ``outputs/README.md`` lists each run, its thesis figure, its files and its agreement
-  with the thesis, taken from the ``| run | thesis figure | agreement |`` tables of
-  ``programs/NAME.md``.
+* ``outputs/README.md`` lists each run, its thesis figure, its files, its agreement with
+  the thesis (from the ``| run | thesis figure | agreement |`` tables of
+  ``programs/NAME.md``) and its status.
+
+Every piece is a separate ``hp9830`` process, run ``--jobs`` at a time (the number of
+CPUs by default), the slowest first.  The processes run in the folder that holds
+``programs/`` and are given relative paths, so no file records where the checkout is;
+nothing written holds a date or a time, so regenerating the archive reproduces it byte
+for byte.
+
+A BASIC run must end as ``programs/endings.txt`` documents it (``RUN  ERROR 44 IN LINE
+1490``: the program's own error, as the machine gives it), or else normally (END, or a
+STOP with the script used up).  The exit status is 0 when every run regenerated behaves
+so, 1 otherwise; runs not regenerated (``--only``) keep the status recorded last time.
 """
 from __future__ import annotations
 
 import argparse
-import contextlib
-import importlib
-import io
+import os
 import re
 import subprocess
 import sys
+import threading
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
@@ -29,16 +41,31 @@ from typing import Callable
 from .outfiles import write_atomic
 
 ROOT = Path(__file__).resolve().parent.parent
-_TABLE_ROW = re.compile(r"^\|\s*`?([A-Za-z0-9_.\-]+)`?\s*\|(.*)\|\s*$")
+ENDINGS = "endings.txt"
+NOT_YET = "not regenerated yet"
+_ERROR = re.compile(r"ERROR \d+(?: IN LINE \d+)?")
+_STOP = re.compile(r"^STOP in line (\d+)$")
+
+
+@dataclass
+class Task:
+    """One ``hp9830`` process of a job: its arguments; what it printed once it ran."""
+
+    argv: list[str]
+    weight: float = 1.0                     # rough cost: the heaviest start first
+    code: int | None = None
+    stdout: str = ""
+    stderr: str = ""
 
 
 @dataclass
 class Job:
-    """One archived run: a name, what it is, and how to produce it into a folder."""
+    """One archived run: its name, what it is made from, and the processes that make it."""
 
     name: str
     source: str
-    produce: Callable[[Path], str]          # writes into the folder, returns a status
+    tasks: list[Task]
+    finish: Callable[["Job", Path], str]    # writes logs into the folder, returns the status
     folder: str = ""                        # under outputs/; the run's name by default
     owned: tuple[str, ...] = ()             # files it writes in a shared folder (else all)
     status: str = ""
@@ -46,6 +73,10 @@ class Job:
 
     def __post_init__(self) -> None:
         self.folder = self.folder or self.name
+
+    @property
+    def failed(self) -> bool:
+        return not self.status.startswith("ok")
 
 
 def program_for(answer: Path, programs: list[str]) -> str | None:
@@ -59,85 +90,107 @@ def program_for(answer: Path, programs: list[str]) -> str | None:
     return best
 
 
-def basic_job(bas: Path, answers: Path | None, name: str, timeout: float) -> Job:
+def read_endings(programs_dir: Path) -> dict[str, str]:
+    """run -> the message it is documented to end with (``programs/endings.txt``)."""
+    path = programs_dir / ENDINGS
+    endings: dict[str, str] = {}
+    if path.exists():
+        for line in path.read_text(encoding="utf-8").splitlines():
+            run, _, message = line.partition(" ")
+            if run and not run.startswith("#"):
+                endings[run] = message.strip()
+    return endings
+
+
+def ending(task: Task) -> str:
+    """How a ``hp9830 run`` ended, from its exit status and its last message."""
+    lines = [ln.strip() for ln in task.stderr.splitlines() if ln.strip()]
+    if task.code == 0:
+        stop = next((ln for ln in reversed(lines) if _STOP.match(ln)), None)
+        return stop or "END"
+    errors = [m.group(0) for ln in lines for m in [_ERROR.search(ln)] if m]
+    if task.code == 1 and errors:
+        return errors[-1]
+    tail = lines[-1] if lines else "no message"
+    return f"exit {task.code}: {tail[:120]}"
+
+
+def basic_job(bas: str, answers: str | None, name: str, outdir: str,
+              expected: str | None, timeout: float) -> Job:
     """A run of ``hp9830 run`` on a program with an optional keyboard script."""
-    def produce(outdir: Path) -> str:
-        cmd = [sys.executable, "-m", "hp9830.cli", "run", str(bas), "--outdir", str(outdir)]
-        if answers is not None:
-            cmd[5:5] = ["--inputs", str(answers)]
-        try:
-            done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-        except subprocess.TimeoutExpired:
-            return f"timed out after {timeout:g} s"
-        write_atomic(outdir / "run.log", done.stdout + done.stderr)
-        last = _last_display_line(outdir)
-        if done.returncode:
-            tail = (done.stderr.strip().splitlines() or ["no message"])[-1]
-            return f"exit {done.returncode}: {tail[:120]}"
-        return f"ok; display ends {last!r}" if last else "ok"
-    source = bas.relative_to(ROOT).as_posix() if bas.is_relative_to(ROOT) else str(bas)
+    argv = ["run", bas, "--outdir", outdir, "--timeout", f"{timeout:g}"]
     if answers is not None:
-        source += " + " + (answers.relative_to(ROOT).as_posix()
-                           if answers.is_relative_to(ROOT) else str(answers))
-    return Job(name, source, produce)
+        argv[2:2] = ["--inputs", answers]
+
+    def finish(job: Job, folder: Path) -> str:
+        task = job.tasks[0]
+        write_atomic(folder / "run.log", task.stdout + task.stderr)
+        end = ending(task)
+        if expected is not None:
+            if end == expected:
+                return f"ok: ends with {end}, as documented"
+            return f"FAILED: ends with {end}, documented {expected}"
+        if task.code == 0:
+            return f"ok: {end}"
+        return f"FAILED: {end}"
+    source = bas + (f" + {answers}" if answers else "")
+    weight = 3.0 if answers else 1.0
+    return Job(name, source, [Task(argv, weight)], finish)
 
 
-def _last_display_line(outdir: Path) -> str:
-    display = outdir / "display.txt"
-    if not display.exists():
-        return ""
-    lines = [ln for ln in display.read_text().splitlines() if ln.strip()]
-    return lines[-1] if lines else ""
+def port_job(port: str, source: str, stem: str, variants: dict[str, list[str]]) -> Job:
+    """``hp9830 PORT FILE`` once per variant, its output into the variant's file."""
+    names = list(variants)
 
-
-def module_job(name: str, source: Path, module: str, variants: dict[str, list[str]],
-               folder: str = "") -> Job:
-    """Call ``module.main(argv)`` once per variant, its stdout into the variant's file."""
-    def produce(outdir: Path) -> str:
-        try:
-            main = importlib.import_module(module).main
-        except ImportError as exc:
-            return f"not available ({exc})"
+    def finish(job: Job, folder: Path) -> str:
         results = []
-        for filename, extra in variants.items():
-            out, err = io.StringIO(), io.StringIO()
-            with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-                try:
-                    code = main([str(source), *extra])
-                except SystemExit as exc:          # argparse rejecting an option
-                    code = exc.code if isinstance(exc.code, int) else 2
-            write_atomic(outdir / filename, out.getvalue() + err.getvalue())
-            results.append(f"{filename}: exit {code}")
-        return "; ".join(results)
-    return Job(name, source.relative_to(ROOT).as_posix() if source.is_relative_to(ROOT)
-               else str(source), produce, folder, tuple(variants) if folder else ())
+        for filename, task in zip(names, job.tasks):
+            write_atomic(folder / filename, task.stdout + task.stderr)
+            results.append(f"{filename}: exit {task.code}")
+        bad = any(task.code for task in job.tasks)
+        return ("FAILED: " if bad else "ok: ") + "; ".join(results)
+    tasks = [Task([port, source, *extra], 0.5) for extra in variants.values()]
+    return Job(f"{port}_{stem}", source, tasks, finish, port, tuple(variants))
 
 
-def csmp_job(deck: Path) -> Job:
-    """The CSMP run of a deck with its full report (tables, CSV, plots, sweeps)."""
-    def produce(outdir: Path) -> str:
-        from hp9830.csmp import cli
-        out, err = io.StringIO(), io.StringIO()
-        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-            code = cli.main([str(deck), "--report", str(outdir), "--quiet"])
-        write_atomic(outdir / "run.log", out.getvalue() + err.getvalue())
-        return "ok" if code == 0 else f"exit {code}"
-    source = deck.relative_to(ROOT).as_posix() if deck.is_relative_to(ROOT) else str(deck)
-    return Job(deck.stem.lower(), source, produce)
+def csmp_job(deck: str, name: str, outdir: str, parts: tuple[str, ...]) -> Job:
+    """The CSMP report of a deck, one process per part of it."""
+    def finish(job: Job, folder: Path) -> str:
+        log = "".join(task.stdout + task.stderr for task in job.tasks)
+        write_atomic(folder / "run.log", log)
+        bad = [part for part, task in zip(parts, job.tasks) if task.code]
+        return f"FAILED: {', '.join(bad)} part failed (see run.log)" if bad else "ok"
+    weights = {"sweep": 40.0, "methods": 30.0}
+    tasks = [Task(["csmp", deck, "--report", outdir, "--part", part, "--quiet"],
+                  weights.get(part, 10.0)) for part in parts]
+    return Job(name, deck, tasks, finish)
 
 
-def rootlocus_job() -> Job:
+def rootlocus_job(outdir: str) -> Job:
     """The Figure 7-9 sweeps from FDBK's DATA."""
-    def produce(outdir: Path) -> str:
-        from hp9830 import rootlocus
-        rootlocus.write_all(outdir)
-        return "ok"
-    return Job("rootlocus", "programs/FDBK.bas DATA (hp9830.rootlocus)", produce)
+    def finish(job: Job, folder: Path) -> str:
+        task = job.tasks[0]
+        return "ok" if task.code == 0 else f"FAILED: exit {task.code}: {task.stderr.strip()[-120:]}"
+    task = Task(["-m", "hp9830.rootlocus", outdir], 5.0)
+    return Job("rootlocus", "programs/FDBK.bas DATA (hp9830.rootlocus)", [task], finish)
 
 
-def collect_jobs(programs_dir: Path, timeout: float) -> list[Job]:
-    """Every run the archive holds, in a stable order."""
+def relative(path: Path, base: Path) -> str:
+    """``path`` relative to ``base`` when it lies inside it (POSIX form), else absolute."""
+    path = path.resolve()
+    return path.relative_to(base).as_posix() if path.is_relative_to(base) else str(path)
+
+
+def collect_jobs(programs_dir: Path, timeout: float, outputs: Path | None = None) -> list[Job]:
+    """Every run the archive holds, in a stable order (paths relative to programs' parent)."""
+    programs_dir = programs_dir.resolve()
+    base = programs_dir.parent
+    outputs = (outputs or base / "outputs").resolve()
+
+    def rel(path: Path) -> str:
+        return relative(path, base)
     programs = sorted(p.stem for p in programs_dir.glob("*.bas"))
+    endings = read_endings(programs_dir)
     answers_dir = programs_dir / "answers"
     answered: set[str] = set()
     jobs = []
@@ -147,10 +200,12 @@ def collect_jobs(programs_dir: Path, timeout: float) -> list[Job]:
             print(f"hp9830 archive: no program for {answer.name}; skipped", file=sys.stderr)
             continue
         answered.add(prog)
-        jobs.append(basic_job(programs_dir / f"{prog}.bas", answer, answer.stem, timeout))
+        jobs.append(basic_job(rel(programs_dir / f"{prog}.bas"), rel(answer), answer.stem,
+                              rel(outputs / answer.stem), endings.get(answer.stem), timeout))
     for prog in programs:
         if prog not in answered:
-            jobs.append(basic_job(programs_dir / f"{prog}.bas", None, prog, timeout))
+            jobs.append(basic_job(rel(programs_dir / f"{prog}.bas"), None, prog,
+                                  rel(outputs / prog), endings.get(prog), timeout))
     for port in ("basmat", "rtresp"):              # the ports' own layout: outputs/PORT/STEM.*
         for source in sorted((programs_dir / port).glob("*.txt")):
             stem = source.stem
@@ -159,11 +214,12 @@ def collect_jobs(programs_dir: Path, timeout: float) -> list[Job]:
                 variants[f"{stem}.data.txt"] = ["--data"]
             if port == "rtresp" and "step" in stem:   # Figure 6-6 differentiates the step
                 variants[f"{stem}.derivative.txt"] = ["--derivative"]
-            jobs.append(module_job(f"{port}_{stem}", source, f"hp9830.ports.{port}",
-                                   variants, folder=port))
+            jobs.append(port_job(port, rel(source), stem, variants))
+    from .csmp.orbiter_report import PARTS
     for deck in sorted(programs_dir.glob("*.csmp")):
-        jobs.append(csmp_job(deck))
-    jobs.append(rootlocus_job())
+        name = deck.stem.lower()
+        jobs.append(csmp_job(rel(deck), name, rel(outputs / name), PARTS))
+    jobs.append(rootlocus_job(rel(outputs / "rootlocus")))
     return jobs
 
 
@@ -197,14 +253,30 @@ def run_notes(programs_dir: Path) -> dict[str, tuple[str, str]]:
     return notes
 
 
+README_HEAD = ["# Archived runs", "",
+               "Regenerated by `hp9830 archive` (each folder holds the printer text, display "
+               "log, entry errors and plots of one run). The figure and agreement columns come "
+               "from the run tables in `programs/NAME.md`; the status says how the run ended "
+               "when it was last regenerated (`programs/endings.txt` lists the runs documented "
+               "to end with an error of the program's own).", "",
+               "| run | source | thesis figure | output files | agreement with the thesis | status |",
+               "|---|---|---|---|---|---|"]
+
+
+def recorded_statuses(readme: Path) -> dict[str, str]:
+    """run -> status from an existing outputs/README.md (the runs not regenerated now)."""
+    statuses: dict[str, str] = {}
+    if readme.exists():
+        for line in readme.read_text(encoding="utf-8").splitlines():
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if line.startswith("| ") and len(cells) == 6 and cells[0] not in ("run", "---"):
+                statuses[cells[0]] = cells[5]
+    return statuses
+
+
 def write_readme(outputs: Path, jobs: list[Job], notes: dict[str, tuple[str, str]]) -> Path:
     """outputs/README.md: run, thesis figure, output files, agreement, status."""
-    lines = ["# Archived runs", "",
-             "Regenerated by `hp9830 archive` (each folder holds the printer text, display "
-             "log, entry errors and plots of one run). The figure and agreement columns come "
-             "from the run tables in `programs/NAME.md`.", "",
-             "| run | source | thesis figure | output files | agreement with the thesis | status |",
-             "|---|---|---|---|---|---|"]
+    lines = list(README_HEAD)
     for job in jobs:
         figure, agreement = notes.get(job.name, ("—", "not documented"))
         files = ", ".join(f"[{f}]({job.folder}/{f})" for f in job.files) or "—"
@@ -215,48 +287,84 @@ def write_readme(outputs: Path, jobs: list[Job], notes: dict[str, tuple[str, str
     return path
 
 
+def run_tasks(jobs: list[Job], workers: int, cwd: Path) -> None:
+    """Run every task of the jobs, ``workers`` processes at a time, the heaviest first."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")]))
+    env.pop("HP9830_TRACEBACK", None)
+    tasks = sorted(((job, task) for job in jobs for task in job.tasks),
+                   key=lambda jt: -jt[1].weight)
+    done = 0
+    lock = threading.Lock()
+
+    def one(job: Job, task: Task) -> None:
+        nonlocal done
+        argv = task.argv if task.argv[0] == "-m" else ["-m", "hp9830.cli", *task.argv]
+        try:
+            proc = subprocess.run([sys.executable, *argv], cwd=cwd, env=env,
+                                  capture_output=True, text=True)
+            task.code, task.stdout, task.stderr = proc.returncode, proc.stdout, proc.stderr
+        except OSError as exc:
+            task.code, task.stderr = 3, f"cannot start: {exc}"
+        with lock:
+            done += 1
+            progress(done, len(tasks), job.name)
+    progress(0, len(tasks), "")
+    with ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
+        for future in [pool.submit(one, job, task) for job, task in tasks]:
+            future.result()
+
+
 def main(argv: list[str] | None = None) -> int:
-    """``hp9830 archive [--programs DIR] [--outputs DIR] [--only RUN ...] [--timeout S]``."""
+    """``hp9830 archive [--programs DIR] [--outputs DIR] [--only RUN ...] [--jobs N]``."""
     parser = argparse.ArgumentParser(prog="hp9830 archive",
-                                     description="Regenerate every archived run into outputs/.")
+                                     description="Regenerate every archived run into outputs/.",
+                                     epilog="Exit status 0 when every run regenerated ends as "
+                                            "documented (programs/endings.txt, or normally), "
+                                            "1 otherwise, 2 for usage errors.")
     parser.add_argument("--programs", type=Path, default=ROOT / "programs")
-    parser.add_argument("--outputs", type=Path, default=ROOT / "outputs")
+    parser.add_argument("--outputs", type=Path, default=None,
+                        help="where the runs go (default: outputs/ beside the programs folder)")
     parser.add_argument("--only", nargs="*", default=None, metavar="RUN",
                         help="regenerate only these runs (README still lists all)")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                        help="processes at a time (the number of CPUs)")
     parser.add_argument("--timeout", type=float, default=600.0,
                         help="seconds allowed per BASIC run (600)")
     args = parser.parse_args(argv)
     if not args.programs.is_dir():
         print(f"hp9830 archive: no programs folder {args.programs}", file=sys.stderr)
         return 2
-    jobs = collect_jobs(args.programs.resolve(), args.timeout)
+    programs = args.programs.resolve()
+    outputs = (args.outputs or programs.parent / "outputs").resolve()
+    jobs = collect_jobs(programs, args.timeout, outputs)
     selected = [j for j in jobs if args.only is None or j.name in args.only]
     if args.only and not selected:
         print(f"hp9830 archive: no run named {' '.join(args.only)}", file=sys.stderr)
         return 2
-    failures = 0
-    for number, job in enumerate(selected, start=1):
-        progress(number - 1, len(selected), job.name)
-        outdir = args.outputs / job.folder
-        outdir.mkdir(parents=True, exist_ok=True)
-        for old in outdir.iterdir():
+    for job in selected:
+        folder = outputs / job.folder
+        folder.mkdir(parents=True, exist_ok=True)
+        for old in folder.iterdir():
             if old.is_file() and (not job.owned or old.name in job.owned):
                 old.unlink()
+    run_tasks(selected, args.jobs, programs.parent)
+    for job in selected:
         try:
-            job.status = job.produce(outdir)
-        except Exception as exc:                      # keep going; report it in the table
-            job.status = f"failed: {type(exc).__name__}: {exc}"
-        if job.status.startswith(("failed", "timed out", "exit")):
-            failures += 1
-    progress(len(selected), len(selected), "done")
+            job.status = job.finish(job, outputs / job.folder)
+        except OSError as exc:
+            job.status = f"FAILED: {exc}"
+    before = recorded_statuses(outputs / "README.md")
     for job in jobs:
-        folder = args.outputs / job.folder
+        folder = outputs / job.folder
         present = sorted(p.name for p in folder.iterdir() if p.is_file()) if folder.is_dir() else []
         job.files = [f for f in present if not job.owned or f in job.owned]
         if not job.status:
-            job.status = "not regenerated this time" if job.files else "not run"
-    readme = write_readme(args.outputs, jobs, run_notes(args.programs))
-    print(f"{len(selected)} runs, {failures} with errors; see {readme}")
+            job.status = before.get(job.name, NOT_YET)
+    readme = write_readme(outputs, jobs, run_notes(programs))
+    failures = [job.name for job in selected if job.failed]
+    print(f"{len(selected)} runs, {len(failures)} not as documented"
+          + (f" ({', '.join(failures)})" if failures else "") + f"; see {relative(readme, Path.cwd())}")
     return 1 if failures else 0
 
 

@@ -8,27 +8,39 @@
 left out), presses RUN and answers the machine from the keyboard script.  The printer
 output goes to stdout and to DIR/printer.txt; the display log to DIR/display.txt; the
 entry errors to DIR/entry_errors.txt; plotter output to DIR/plot.json, plot.png,
-plot.svg.  DIR defaults to outputs/<program>/.  Files are written atomically.
+plot.svg.  DIR defaults to runs/<program>/ in the current folder (never outputs/, the
+committed archive, which `hp9830 archive` regenerates).  Files are written atomically.
+
+Ctrl-C stops the run as the STOP key does: what was printed, shown and plotted so far
+is written, and the message names the line the machine was in.
 
 Exit codes: 0 the run ended normally (END, or STOP with the script exhausted: a notice
-goes to stderr); 1 a BASIC error ended the run or a line was rejected at entry;
-2 usage, file or keyboard-script errors (an INPUT the script does not answer);
-3 an internal error of the emulator (reported, never a traceback).
+goes to stderr); 1 a BASIC error ended the run, a line was rejected at entry, or the
+--max-steps/--timeout limit stopped it; 2 usage, file or keyboard-script errors (an
+INPUT the script does not answer, a binary or empty program file); 3 an internal error
+of the emulator (reported, never a traceback); 130 stopped by Ctrl-C.
 """
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable
 
 from .devices.keyboard import Keyboard, ScriptError
+from .infiles import NotText, read_text
 from .outfiles import write_atomic
 from . import roms  # noqa: F401  (registers the plug-in ROMs' statements)
 from .language.listing import list_line
 from .language.parser import Program, parse_program
-from .machine.runtime import KeyboardWait, Machine, RunLimit
+from .machine.runtime import Interrupted, KeyboardWait, Machine, RunLimit
+
+#: where ``hp9830 run`` writes when no --outdir is given (outputs/ is the archive's)
+DEFAULT_RUNS = Path("runs")
+#: the exit status of a run stopped by Ctrl-C (128 + SIGINT, as shells report it)
+EXIT_INTERRUPTED = 130
 
 
 @dataclass
@@ -86,7 +98,7 @@ def run_program(source: str, keyboard: Keyboard, *, auto_cont: bool = False,
         machine.type_line(raw)
     result = Result()
     try:
-        halt = machine.attend() if at_keyboard else machine.run()
+        halt = machine.supervise(machine.attend) if at_keyboard else machine.run()
         if machine.final_error is not None:
             result.error = machine.final_error.message()
             result.exit_code = 1
@@ -104,6 +116,10 @@ def run_program(source: str, keyboard: Keyboard, *, auto_cont: bool = False,
     except RunLimit as limit:
         result.error = f"run stopped: {limit}"
         result.exit_code = 1
+    except Interrupted as stop:
+        where = f" in line {stop.line}" if stop.line is not None else ""
+        result.error = f"stopped by Ctrl-C (as the STOP key){where}"
+        result.exit_code = EXIT_INTERRUPTED
     except RecursionError:
         result.error = "ERROR 2 (memory overflow: expressions or functions nested too deeply)"
         result.exit_code = 1
@@ -121,8 +137,8 @@ def run_program(source: str, keyboard: Keyboard, *, auto_cont: bool = False,
 
 # ---- files ------------------------------------------------------------------------
 def read_program(path: Path) -> str:
-    data = Path(path).read_bytes()
-    return data.decode("utf-8", errors="replace")
+    """A program file's text (BOM dropped); ``NotText`` for a binary file."""
+    return read_text(path)
 
 
 def write_outputs(result: Result, outdir: Path) -> None:
@@ -156,7 +172,9 @@ def _parser() -> argparse.ArgumentParser:
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     r.add_argument("program", type=Path)
     r.add_argument("--inputs", type=Path, help="keyboard script (answers, @CONT, @TYPE, @CHARS, @KEY, @PAPER)")
-    r.add_argument("--outdir", type=Path, help="output folder (default outputs/<program>/)")
+    r.add_argument("--outdir", type=Path,
+                   help="output folder (default runs/<program>/ in the current folder, so a "
+                        "run never overwrites the committed archive in outputs/)")
     r.add_argument("--auto-cont", action="store_true", help="press CONT at every STOP")
     r.add_argument("--max-steps", type=_positive_int, default=10_000_000, help="stop after N statements (default 10 million)")
     r.add_argument("--tape", type=Path, help="cassette image (GO9800 .tape) in the drive (a blank one if FILE does not exist); written back, atomically, if the run changes it")
@@ -170,6 +188,14 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str]) -> int:
     try:
+        return _main(argv)
+    except KeyboardInterrupt:          # Ctrl-C outside the run (the run handles its own)
+        print("hp9830: stopped by Ctrl-C", file=sys.stderr)
+        return EXIT_INTERRUPTED
+
+
+def _main(argv: list[str]) -> int:
+    try:
         args = _parser().parse_args(argv)
     except SystemExit as exit_:
         return 0 if exit_.code == 0 else 2
@@ -177,6 +203,13 @@ def main(argv: list[str]) -> int:
         source = read_program(args.program)
     except OSError as err:
         print(f"hp9830: cannot read {args.program}: {err.strerror}", file=sys.stderr)
+        return 2
+    except NotText as err:
+        print(f"hp9830: {err}", file=sys.stderr)
+        return 2
+    if not getattr(args, "at_keyboard", False) and not any(ln.strip() for ln in source.splitlines()):
+        print(f"hp9830: {args.program} is empty: there is no program line to "
+              f"{args.command}", file=sys.stderr)
         return 2
     if args.command == "list":
         program = parse_program(source)
@@ -209,12 +242,15 @@ def main(argv: list[str]) -> int:
         except OSError as err:
             print(f"hp9830: cannot write the tape {args.tape}: {err.strerror}", file=sys.stderr)
             return 2
-    outdir = args.outdir or Path("outputs") / args.program.stem
+    outdir = args.outdir or DEFAULT_RUNS / args.program.stem
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)   # a second Ctrl-C: files whole
     try:
         write_outputs(result, outdir)
     except OSError as err:
         print(f"hp9830: cannot write to {outdir}: {err.strerror}", file=sys.stderr)
         return 2
+    finally:
+        signal.signal(signal.SIGINT, previous)
     sys.stdout.write(result.printer)
     sys.stderr.write(result.entry_errors_text)
     if result.final_display:

@@ -12,3 +12,37 @@ def oracle_lines(case: str) -> list[str]:
     if not path.exists():
         raise FileNotFoundError(f"oracle file {path} is missing from the corpus")
     return path.read_text(encoding="utf-8").split("\n")[:-1]
+
+
+# ---- outputs of the genuine firmware, compared by the oracle-score rules ----------------
+FIRMWARE_THESIS = Path(__file__).parent / "firmware" / "thesis"
+
+
+def settled(lines: list[str]) -> list[str]:
+    """Display states that are not a prefix of the next one (the log samples partial states)."""
+    return [a for a, b in zip(lines, lines[1:] + [None]) if b is None or not b.startswith(a)]
+
+
+def display_mismatch(want_text: str, got_states: list[str]) -> str | None:
+    """Why a display log differs from the firmware's (None if it does not).
+
+    The rules of ``oracle-score``: the final state equal, and every settled state of the
+    firmware's log present, in order, among the emulator's states.
+    """
+    want = [line for line in want_text.splitlines() if line.strip()]
+    got = [line.rstrip() for line in got_states if line.strip()]
+    if not want:
+        return None
+    if not got or got[-1] != want[-1]:
+        return f"final display state {got[-1] if got else None!r}, firmware {want[-1]!r}"
+    it = iter(got)
+    for state in settled(want):
+        if not any(state == g for g in it):
+            return f"display state {state!r} missing or out of order"
+    return None
+
+
+def firmware_sources(run: str) -> dict[str, str]:
+    """path -> sha256 of the program and keyboard script the firmware ran for ``run``."""
+    text = (FIRMWARE_THESIS / run / "source.txt").read_text(encoding="utf-8")
+    return {parts[1]: parts[3] for parts in (line.split() for line in text.splitlines()) if parts}

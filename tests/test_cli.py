@@ -2,7 +2,7 @@
 
 ``--help`` names every option; ``list`` prints the listing the machine's LIST gives
 (checked against the oracle's ``list_listing``); ``run`` writes the printer to stdout
-and to ``outputs/<program>/`` by default, and the final display, notices and errors
+and to ``runs/<program>/`` by default, and the final display, notices and errors
 to stderr.
 """
 from __future__ import annotations
@@ -34,10 +34,15 @@ def oracle_listing(name: str) -> str:
     return "".join(line + "\n" for line in printed[start:end])
 
 
-def test_top_level_help_names_run_and_list(tmp_path: Path) -> None:
+def test_top_level_help_gives_every_command_one_line(tmp_path: Path) -> None:
+    from hp9830.cli import SUBCOMMANDS
     proc = cli("--help", cwd=tmp_path)
     assert proc.returncode == 0
-    assert "hp9830 run" in proc.stdout and "hp9830 list" in proc.stdout
+    lines = proc.stdout.splitlines()
+    for name in SUBCOMMANDS:
+        mine = [ln for ln in lines if ln.split()[:1] == [name]]
+        assert len(mine) == 1, name
+        assert len(mine[0].split()) > 3, mine[0]          # the command and what it does
 
 
 def test_no_command_is_a_usage_error(tmp_path: Path) -> None:
@@ -56,8 +61,8 @@ def test_run_help_documents_every_option(tmp_path: Path) -> None:
     assert proc.returncode == 0
     for option in RUN_OPTIONS:
         assert option in proc.stdout, option
-    assert "outputs/<program>" in proc.stdout
-    for code in ("0", "1", "2"):
+    assert "runs/<program>" in proc.stdout and "never outputs/" in proc.stdout
+    for code in ("0", "1", "2", "3", "130"):
         assert code in proc.stdout
 
 
@@ -83,16 +88,17 @@ def test_list_orders_lines_and_reports_rejected_ones(tmp_path: Path) -> None:
     assert "ERROR 16 IN LINE 20" in proc.stderr
 
 
-def test_default_outdir_is_outputs_program(tmp_path: Path) -> None:
+def test_default_outdir_is_runs_program(tmp_path: Path) -> None:
     prog = tmp_path / "hello.bas"
     prog.write_text('10 PRINT "HELLO"\n20 DISP "BYE"\n30 END\n', encoding="utf-8")
     proc = cli("run", "hello.bas", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
-    out = tmp_path / "outputs" / "hello"
+    out = tmp_path / "runs" / "hello"
     assert (out / "printer.txt").read_text(encoding="utf-8") == "HELLO\n"
     assert "BYE" in (out / "display.txt").read_text(encoding="utf-8").splitlines()
     assert (out / "entry_errors.txt").read_text(encoding="utf-8") == ""
-    assert sorted(p.name for p in (tmp_path / "outputs").iterdir()) == ["hello"]
+    assert sorted(p.name for p in (tmp_path / "runs").iterdir()) == ["hello"]
+    assert not (tmp_path / "outputs").exists()
 
 
 def test_outdir_option(tmp_path: Path) -> None:
@@ -121,7 +127,7 @@ def test_entry_errors_go_to_stderr_and_file(tmp_path: Path) -> None:
     assert proc.returncode == 1
     assert proc.stdout == "A\n"
     assert "ERROR 20 IN LINE 20" in proc.stderr
-    saved = (tmp_path / "outputs" / "p" / "entry_errors.txt").read_text(encoding="utf-8")
+    saved = (tmp_path / "runs" / "p" / "entry_errors.txt").read_text(encoding="utf-8")
     assert "ERROR 20 IN LINE 20" in saved
 
 
@@ -155,5 +161,5 @@ def test_oracle_case_through_the_command(tmp_path: Path) -> None:
                cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout == (ORACLE / f"{name}.printer.txt").read_text(encoding="utf-8")
-    saved = (tmp_path / "outputs" / name / "printer.txt").read_text(encoding="utf-8")
+    saved = (tmp_path / "runs" / name / "printer.txt").read_text(encoding="utf-8")
     assert saved == proc.stdout

@@ -1,12 +1,15 @@
 """``hp9830 csmp``: table, CSV, plots and clean failures."""
 import csv
+from pathlib import Path
 
 from hp9830.csmp.cli import main
+
+DECK = str(Path(__file__).resolve().parents[1] / "programs" / "ORBITER.csmp")
 
 
 def test_run_prints_the_table_and_writes_csv_and_plots(tmp_path, capsys):
     out = tmp_path / "h.csv"
-    rc = main(["programs/ORBITER.csmp", "--fintim", "4", "--csv", str(out),
+    rc = main([DECK, "--fintim", "4", "--csv", str(out),
                "--outdir", str(tmp_path)])
     assert rc == 0
     text = capsys.readouterr().out
@@ -32,12 +35,12 @@ def test_bad_deck_reports_its_line(tmp_path, capsys):
 
 
 def test_unknown_parameter_override_is_refused(capsys):
-    assert main(["programs/ORBITER.csmp", "--set", "NOPE=1", "--no-plots"]) == 1
+    assert main([DECK, "--set", "NOPE=1", "--no-plots"]) == 1
     assert "not a PARAMETER" in capsys.readouterr().err
 
 
 def test_clamp_run_stops_where_the_model_breaks_down(capsys):
-    rc = main(["programs/ORBITER.csmp", "--afgen", "clamp", "--no-plots", "--fintim", "40"])
+    rc = main([DECK, "--afgen", "clamp", "--no-plots", "--fintim", "40"])
     assert rc == 0
     assert "run stopped" in capsys.readouterr().out
 
@@ -71,7 +74,7 @@ def test_package_exports_do_not_hide_its_modules():
 
 
 def test_method_stiff_and_the_trimmed_start_run_from_the_command_line(capsys):
-    rc = main(["programs/ORBITER.csmp", "--method", "STIFF", "--start", "trimmed",
+    rc = main([DECK, "--method", "STIFF", "--start", "trimmed",
                "--no-plots", "--fintim", "2"])
     out = capsys.readouterr().out
     assert rc == 0 and "scipy LSODA" in out and "start: trimmed" in out

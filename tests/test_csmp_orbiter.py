@@ -1,5 +1,6 @@
 """The orbiter deck: its reconstruction, its start conditions and a short run."""
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,7 +12,7 @@ from hp9830.csmp.model import build_model
 from hp9830.csmp.orbiter import THESIS_A, linear_plant, orbiter_model, trim
 from hp9830.csmp.simulate import simulate
 
-DECK = read_deck("programs/ORBITER.csmp")
+DECK = read_deck(str(Path(__file__).resolve().parents[1] / "programs" / "ORBITER.csmp"))
 RHO, U0, S, M, CBAR, IY = 2.0325e-4, 1016.9, 2690.0, 5839.0, 39.56, 5.7833e6
 
 

@@ -169,7 +169,7 @@ def test_write_json_png_svg(tmp_path):
     assert names == ["plot.json", "plot.png", "plot.svg"]
     doc = json.loads((tmp_path / "plot.json").read_text())
     assert doc["moves"] == p.moves
-    img = Image.open(tmp_path / "plot.png")
+    img = Image.open(tmp_path / "plot.png").convert("RGB")
     assert img.size == (1500, 1000)
     assert img.getpixel((750, 500)) != (255, 255, 255)   # the axis at y = 5
     assert img.getpixel((750, 200)) == (255, 255, 255)

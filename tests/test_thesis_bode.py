@@ -1,17 +1,18 @@
-"""BODE runs (thesis Figure 7-2): Table 7-2, the plotted curves and the golden outputs.
+"""BODE runs (thesis Figure 7-2): Table 7-2, the plotted curves and regression snapshots.
 
 Both answer files are run in-process.  The printed coefficients are checked against
 the BODE row of Table 7-2; every plotted point of the magnitude and phase curves
 against numpy's N(jw)/D(jw) from the printed coefficients; the text's ~61 dB for
-w at low frequency; and the whole output against tests/golden/BODE_*/ (printer.txt,
-display.txt, plot-summary.json).  ``HP9830_UPDATE_GOLDEN=1`` rewrites the golden files.
+w at low frequency; and the whole output against the regression snapshots in
+tests/snapshots/BODE*/ (printer.txt, display.txt, plot-summary.json: output this
+emulator once gave).  ``HP9830_UPDATE_SNAPSHOTS=1`` rewrites them.
 """
 import math
 
 import numpy as np
 import pytest
 
-from test_thesis_graph import check_golden, run_answers
+from test_thesis_graph import check_snapshot, run_answers
 
 FULL_SCALE = 9999
 #: Table 7-2, BODE row, as the program must print it (the table shows -N, see BODE.md):
@@ -124,5 +125,5 @@ def test_run_ends_at_the_stop_in_line_1640(results, answers):
 
 
 @pytest.mark.parametrize("answers", ["BODE", "BODE_fdbk"])
-def test_whole_output_equals_golden(results, answers):
-    check_golden(answers, results[answers])
+def test_whole_output_equals_snapshot(results, answers):
+    check_snapshot(answers, results[answers])

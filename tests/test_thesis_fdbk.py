@@ -1,11 +1,13 @@
-"""FDBK (thesis Figure 7-7) against the printout of Figure 7-8 and its golden files.
+"""FDBK (thesis Figure 7-7) against the printout of Figure 7-8 and the genuine firmware.
 
-The functions here are shared by the ICRESP and STRESP golden tests.  Set
-HP9830_UPDATE_GOLDEN=1 to rewrite ``tests/golden/RUN/`` from the current emulator.
+Every run is compared with the output of the real 9830A firmware for the same program
+and keyboard script (``tests/firmware/thesis/RUN/``, see its README): the printer byte
+for byte, the display log by the oracle-score rules.  The functions here are shared by
+the ICRESP and STRESP tests.
 """
 from __future__ import annotations
 
-import os
+import hashlib
 import re
 import subprocess
 import sys
@@ -13,11 +15,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from oracle_corpus import FIRMWARE_THESIS, display_mismatch, firmware_sources
 
 ROOT = Path(__file__).resolve().parent.parent
 PROGRAMS = ROOT / "programs"
-GOLDEN = Path(__file__).resolve().parent / "golden"
-GOLDEN_FILES = ("printer.txt", "display.txt")
 NUMBER = re.compile(r"-?\d+\.\d+(?:E[+-]\d\d)?|-?\d+")
 
 def run_program(name: str, answers: str | None, outdir: Path, check: bool = True) -> dict[str, str]:
@@ -44,18 +45,19 @@ def line_after(text: str, heading: str, skip: int = 0) -> str:
     return rest[skip]
 
 
-def check_golden(run: str, outputs: dict[str, str]) -> None:
-    """Compare the run with tests/golden/RUN/ (or rewrite it on request)."""
-    folder = GOLDEN / run
-    if os.environ.get("HP9830_UPDATE_GOLDEN"):
-        folder.mkdir(parents=True, exist_ok=True)
-        for name in GOLDEN_FILES:
-            if name in outputs:
-                (folder / name).write_text(outputs[name])
-    for name in GOLDEN_FILES:
-        golden = folder / name
-        assert golden.exists(), f"missing golden file {golden}; run with HP9830_UPDATE_GOLDEN=1"
-        assert outputs.get(name, "") == golden.read_text(), f"{run}/{name} differs from golden"
+def check_firmware(run: str, outputs: dict[str, str]) -> None:
+    """Compare a run's output files with the firmware's for the same program and script."""
+    folder = FIRMWARE_THESIS / run
+    assert folder.is_dir(), f"no firmware output for {run} in {FIRMWARE_THESIS}"
+    for path, digest in firmware_sources(run).items():
+        now = hashlib.sha256((ROOT / path).read_bytes()).hexdigest()
+        assert now == digest, f"{path} changed since the firmware ran it: run it again"
+    assert outputs["printer.txt"] == (folder / "printer.txt").read_text(encoding="utf-8")
+    states = outputs["display.txt"].splitlines()
+    assert display_mismatch((folder / "display.txt").read_text(encoding="utf-8"), states) is None
+    want_errors = folder / "entry_errors.txt"
+    assert outputs.get("entry_errors.txt", "") == (
+        want_errors.read_text(encoding="utf-8") if want_errors.exists() else "")
 
 
 @pytest.fixture(scope="module")
@@ -106,8 +108,8 @@ def test_figure_7_8_eigenvalues_and_modes(fig7_8):
         assert text in flat
 
 
-def test_figure_7_8_golden(fig7_8):
-    check_golden("FDBK_fig7_8", fig7_8)
+def test_figure_7_8_firmware(fig7_8):
+    check_firmware("FDBK_fig7_8", fig7_8)
 
 
 @pytest.mark.parametrize("run, parameter, gain", [
@@ -122,18 +124,18 @@ def test_linear_feedback_roots_match_rootlocus(tmp_path, run, parameter, gain):
         rootlocus.closed_loop_polynomial(data, parameter, gain)))
     # FDBK stops its Bairstow iteration at |B0|, |B1| < 0.01
     assert np.max(np.abs(printed - exact)) < 0.02
-    check_golden(run, out)
+    check_firmware(run, out)
 
 
 def test_k_over_s_of_u_ends_with_the_listings_error_44(tmp_path):
     out = run_program("FDBK", "FDBK_kovers_u_0.01", tmp_path, check=False)
     assert "ERROR 44 IN LINE 1490" in out["display.txt"]
     assert "FEEDBACK MODE IS K/S" in out["printer.txt"]
-    check_golden("FDBK_kovers_u_0.01", out)
+    check_firmware("FDBK_kovers_u_0.01", out)
 
 
 @pytest.mark.parametrize("run", ["FDBK_ks_q_0.1", "FDBK_kovers_q_0.1"])
-def test_other_feedback_modes_golden(tmp_path, run):
+def test_other_feedback_modes_firmware(tmp_path, run):
     out = run_program("FDBK", run, tmp_path)
     assert "THE EIGENVALUES ARE" in out["printer.txt"]
-    check_golden(run, out)
+    check_firmware(run, out)

@@ -1,12 +1,14 @@
-"""GRAPH runs (thesis Figure 6-2): printouts, plotted curves and golden outputs.
+"""GRAPH runs (thesis Figure 6-2): printouts, plotted curves and regression snapshots.
 
 Every answer file in programs/answers/GRAPH_*.txt is run in-process.  The checks:
 the ``ROOTS OF CHAR EQN ARE`` block digit for digit where the thesis prints the roots;
 each run ends at line 1070 after exactly the ERROR 101 halts the listing's -225 guard
 allows (``underflow_halts``); every plotted point of each curve lies where y(t),
 computed with numpy from the typed coefficients, puts it; the thesis's remarks on the
-figures; and the whole output against tests/golden/<run>/ (printer.txt, display.txt,
-plot-summary.json).  ``HP9830_UPDATE_GOLDEN=1`` rewrites the golden files.
+figures; and the whole output against the regression snapshot in tests/snapshots/<run>/
+(printer.txt, display.txt, plot-summary.json): output this emulator once gave, kept
+only to notice a change, not evidence of correctness.  ``HP9830_UPDATE_SNAPSHOTS=1``
+rewrites the snapshots.
 """
 from __future__ import annotations
 
@@ -24,7 +26,7 @@ from test_thesis_graph_derivation import PHUGOID_T, SHORT_PERIOD_T, evaluate, un
 from hp9830 import runner
 
 ROOT = Path(__file__).resolve().parents[1]
-GOLDEN = ROOT / "tests" / "golden"
+SNAPSHOTS = ROOT / "tests" / "snapshots"
 ANSWERS = ROOT / "programs" / "answers"
 RUNS = sorted(p.stem for p in ANSWERS.glob("GRAPH_*.txt"))
 FULL_SCALE = 9999
@@ -54,23 +56,24 @@ def plot_summary(result) -> list[dict]:
     return out
 
 
-def golden_outputs(result) -> dict[str, str]:
-    """The files kept in tests/golden/<run>/."""
+def snapshot_outputs(result) -> dict[str, str]:
+    """The files kept in tests/snapshots/<run>/."""
     return {"printer.txt": result.printer,
             "display.txt": "".join(s + "\n" for s in result.display),
             "plot-summary.json": json.dumps(plot_summary(result), indent=1) + "\n"}
 
 
-def check_golden(run: str, result) -> None:
-    """Compare with tests/golden/RUN/ (rewrite it when HP9830_UPDATE_GOLDEN is set)."""
-    folder = GOLDEN / run
-    for name, text in golden_outputs(result).items():
-        golden = folder / name
-        if os.environ.get("HP9830_UPDATE_GOLDEN"):
+def check_snapshot(run: str, result) -> None:
+    """Compare with the regression snapshot tests/snapshots/RUN/ (HP9830_UPDATE_SNAPSHOTS
+    rewrites it)."""
+    folder = SNAPSHOTS / run
+    for name, text in snapshot_outputs(result).items():
+        snapshot = folder / name
+        if os.environ.get("HP9830_UPDATE_SNAPSHOTS"):
             folder.mkdir(parents=True, exist_ok=True)
-            golden.write_text(text)
-        assert golden.exists(), f"no golden file {golden}; run with HP9830_UPDATE_GOLDEN=1"
-        assert text == golden.read_text(), f"{run}/{name} differs from the golden file"
+            snapshot.write_text(text)
+        assert snapshot.exists(), f"no snapshot {snapshot}; run with HP9830_UPDATE_SNAPSHOTS=1"
+        assert text == snapshot.read_text(), f"{run}/{name} differs from its regression snapshot"
 
 
 # ---- GRAPH's keyboard answers ----------------------------------------------------------
@@ -194,7 +197,7 @@ def test_figure_8_9_orbiter_diverges():
         assert abs(float(evaluate(terms, np.array([60.0]))[0])) > 10 * g9
 
 
-# ---- golden files ---------------------------------------------------------------------
-@pytest.mark.parametrize("answers", RUNS)
-def test_whole_output_equals_golden(results, answers):
-    check_golden(answers, results[answers])
+# ---- regression snapshots -------------------------------------------------------------
+
+def test_whole_output_equals_snapshot(results, answers):
+    check_snapshot(answers, results[answers])

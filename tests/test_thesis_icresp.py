@@ -1,7 +1,7 @@
-"""ICRESP (thesis Figure 6-7): the X matrix printout, digit by digit, and its golden files."""
+"""ICRESP (thesis Figure 6-7): the X matrix printout, digit by digit, and the firmware's run."""
 import pytest
 
-from test_thesis_fdbk import check_golden, numbers, run_program
+from test_thesis_fdbk import check_firmware, numbers, run_program
 
 FIGURE_6_7 = [
     ["-0.226584030", "0.062817847", "1.220327219", "20.03436953"],
@@ -28,5 +28,5 @@ def test_figure_6_7_x_matrix(icresp):
     assert rows == FIGURE_6_7
 
 
-def test_icresp_golden(icresp):
-    check_golden("ICRESP", icresp)
+def test_icresp_firmware(icresp):
+    check_firmware("ICRESP", icresp)

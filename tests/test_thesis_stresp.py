@@ -1,7 +1,8 @@
-"""STRESP (thesis Figure 6-9): the coefficient vectors, digit by digit, and golden files."""
+"""STRESP (thesis Figure 6-9): the coefficient vectors, digit by digit, and the firmware's run."""
 import pytest
+from oracle_corpus import FIRMWARE_THESIS
 
-from test_thesis_fdbk import check_golden, line_after, numbers, run_program
+from test_thesis_fdbk import check_firmware, line_after, numbers, run_program
 
 FIGURE_6_9 = {   # legible OCR digits; see programs/STRESP.md for the two repaired entries
     "EXP(-2.104338)T*COS(3.714744)T": ["0.233872832", "19.04312519", "0.039193618", "0.019483341"],
@@ -26,9 +27,11 @@ def test_figure_6_9_vectors(stresp, term):
 
 
 def test_phugoid_cosine_vector_not_in_the_ocr(stresp):
-    line = line_after(stresp["printer.txt"], "EXP(-0.004511029)T*COS(0.06274706)T")
-    assert [v[:8] for v in numbers(line)] == ["-318.787", "3.206305", "-0.03918", "0.077583"]
+    """The OCR copy lost this vector; the genuine firmware's printout stands in for it."""
+    heading = "VECTOR COEFF OF EXP(-0.004511029)T*COS(0.06274706)T"
+    firmware = (FIRMWARE_THESIS / "STRESP" / "printer.txt").read_text(encoding="utf-8")
+    assert numbers(line_after(stresp["printer.txt"], heading)) == numbers(line_after(firmware, heading))
 
 
-def test_stresp_golden(stresp):
-    check_golden("STRESP", stresp)
+def test_stresp_firmware(stresp):
+    check_firmware("STRESP", stresp)

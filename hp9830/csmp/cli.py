@@ -14,6 +14,7 @@ from pathlib import Path
 
 from . import blocks
 from .deck import DeckError, read_deck
+from .orbiter_report import PARTS
 from .simulate import METHODS, DECK_METHODS, Diverged
 
 
@@ -48,13 +49,17 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--outdel", type=float, help="plot interval, s (deck TIMER OUTDEL)")
     p.add_argument("--delt", type=float, help="RK4 step, s (deck TIMER DELT)")
     p.add_argument("--csv", metavar="FILE", help="write the time history at PRDEL as CSV")
-    p.add_argument("--outdir", metavar="DIR", help="where the plots go (default outputs/<deck>)")
+    p.add_argument("--outdir", metavar="DIR",
+                   help="where the plots go (default runs/<deck>/ in the current folder, never "
+                        "the committed archive outputs/)")
     p.add_argument("--no-plots", action="store_true")
     p.add_argument("--quiet", action="store_true", help="do not print the table")
     p.add_argument("--compare", action="store_true", help="compare all integration methods")
     p.add_argument("--linear", action="store_true", help="thesis plant vs linearization")
     p.add_argument("--sweep", action="store_true", help="sensitivity to the unknowns")
     p.add_argument("--report", metavar="DIR", help="write every table and plot to DIR")
+    p.add_argument("--part", action="append", choices=PARTS, default=None,
+                   help="with --report: write only this part (repeatable; all by default)")
     return p
 
 
@@ -75,8 +80,9 @@ def _run(args: argparse.Namespace) -> int:
     deck = read_deck(args.deck)
     if args.report:
         from .orbiter_report import write_report
-        write_report(deck, Path(args.report), args.deck)
-        print(f"report written to {args.report}")
+        parts = tuple(args.part or PARTS)
+        write_report(deck, Path(args.report), args.deck, parts)
+        print(f"report ({', '.join(parts)}) written to {args.report}")
         return 0
     params = dict(args.set)
     asked = args.method or deck.method
@@ -100,7 +106,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.csv:
         report.write_csv(run, args.csv, prdel)
     if not args.no_plots:
-        outdir = Path(args.outdir or Path("outputs") / Path(args.deck).stem.lower())
+        outdir = Path(args.outdir or Path("runs") / Path(args.deck).stem.lower())
         outdir.mkdir(parents=True, exist_ok=True)
         label = f"{method}, AFGEN {args.afgen}, start {args.start}"
         report.plot_history({label: run}, outdir / "short_period.png", 10.0,

@@ -16,6 +16,8 @@ from .orbiter import (START_CONDITIONS, closed_loop_report, end_state_report, li
 from .report import plot_history, print_table, write_csv
 
 COMPARED = ("THETA1", "ALPHA", "X8")
+#: the parts of the report, each of which can be written by a process of its own
+PARTS = ("runs", "methods", "linear", "sweep")
 
 
 def _quiet_simulate(model, method, **kw) -> sim.Run:
@@ -28,22 +30,23 @@ def _quiet_simulate(model, method, **kw) -> sim.Run:
 
 def method_table(deck: Deck, rule: str = blocks.EXTRAPOLATE, start: str = "deck") -> str:
     """Each integrator against a tight Radau reference (rtol 1e-9): largest differences
-    in θ, α and elevon over the common time span, evaluations and seconds."""
+    in θ, α and elevon over the common time span, and evaluations (no wall-clock times:
+    the committed table must come out the same on every regeneration)."""
     rtol, atol = sim.RTOL, sim.ATOL
     try:
         sim.RTOL, sim.ATOL = 1e-9, 1e-11
         ref = _quiet_simulate(orbiter_model(deck, start, rule)[0], "Radau", outdel=0.1)
     finally:
         sim.RTOL, sim.ATOL = rtol, atol
-    rows = ["| method | settings | n eval | seconds | max Δθ ° | max Δα ° | max Δδe ° | reached s |",
-            "|---|---|---:|---:|---:|---:|---:|---:|"]
+    rows = ["| method | settings | n eval | max Δθ ° | max Δα ° | max Δδe ° | reached s |",
+            "|---|---|---:|---:|---:|---:|---:|"]
     setups = [(m, {}) for m in sim.STIFF_METHODS] + [("RK4", {"delt": 0.01}), ("RK4", {"delt": 0.005})]
     for method, kw in setups:
         run = _quiet_simulate(orbiter_model(deck, start, rule)[0], method, outdel=0.1, **kw)
         n = min(len(run.time), len(ref.time))
         diffs = [math.degrees(float(np.max(np.abs(run[v][:n] - ref[v][:n])))) for v in COMPARED]
         setting = f"DELT {kw['delt']:g} s" if kw else f"rtol {sim.RTOL:g}, atol {sim.ATOL:g}"
-        rows.append(f"| {method} | {setting} | {run.nfev} | {run.seconds:.2f} | "
+        rows.append(f"| {method} | {setting} | {run.nfev} | "
                     + " | ".join(f"{d:.3g}" for d in diffs) + f" | {run.time[-1]:.0f} |")
     return (f"AFGEN {rule}, start {start}; reference: Radau rtol 1e-9 reached "
             f"{ref.time[-1]:.0f} s\n\n" + "\n".join(rows))
@@ -58,9 +61,29 @@ def features_table(runs: dict[str, sim.Run]) -> str:
     return "\n".join(lines)
 
 
-def write_report(deck: Deck, outdir: Path, deck_path: str) -> None:
-    """The committed study: tables (.md, .txt), CSV and PNG plots in ``outdir``."""
+def write_report(deck: Deck, outdir: Path, deck_path: str, parts: tuple[str, ...] = PARTS) -> None:
+    """The committed study: tables (.md, .txt), CSV and PNG plots in ``outdir``.
+
+    ``parts`` chooses what to write: ``runs`` (table.txt, history.csv, features.md and the
+    plots), ``methods`` (methods.md), ``linear`` (linear.md), ``sweep`` (sweep.md).
+    """
     outdir.mkdir(parents=True, exist_ok=True)
+    if "runs" in parts:
+        _write_runs(deck, outdir, deck_path)
+    if "methods" in parts:
+        write_atomic(outdir / "methods.md",
+                     "# Integration methods compared\n\n" + method_table(deck) + "\n\n"
+                     + method_table(deck, blocks.CLAMP) + "\n")
+    if "linear" in parts:
+        _write_linear(deck, outdir)
+    if "sweep" in parts:
+        write_atomic(outdir / "sweep.md",
+                     "# Sensitivity to the reconstruction's unknowns (one change at a time)\n\n"
+                     "Deck start, LSODA; 'end' values are means over the last 20 s reached.\n\n"
+                     + sweep_table(deck) + "\n")
+
+
+def _write_runs(deck: Deck, outdir: Path, deck_path: str) -> None:
     prdel = deck.timer.get("PRDEL", 1.0)
     runs: dict[tuple[str, str], sim.Run] = {}
     for rule in blocks.OUT_OF_RANGE_RULES:
@@ -98,9 +121,9 @@ def write_report(deck: Deck, outdir: Path, deck_path: str) -> None:
         f"# Orbiter run features ({deck_path}), LSODA rtol {sim.RTOL:g}\n\n{feats}\n\n"
         f"## Run notes\n\n{notes}\n\n## Trim (all derivatives zero at t=0)\n\n"
         + "\n".join(trims) + "\n")
-    write_atomic(outdir / "methods.md", 
-        "# Integration methods compared\n\n" + method_table(deck) + "\n\n"
-        + method_table(deck, blocks.CLAMP) + "\n")
+
+
+def _write_linear(deck: Deck, outdir: Path) -> None:
     write_atomic(outdir / "linear.md", 
         "# Chapter VIII plant against the simulation's linearization\n\n"
         "At α = 10°, U = 1016.9 ft/s, all perturbations and the elevon zero; the"
@@ -112,7 +135,3 @@ def write_report(deck: Deck, outdir: Path, deck_path: str) -> None:
         "Jacobian of all eight states at the end of the deck run (AFGEN extrapolate, LSODA);"
         " the elevon command is beyond its limiter there, so the loop is open.\n\n"
         + end_state_report(deck) + "\n")
-    write_atomic(outdir / "sweep.md", 
-        "# Sensitivity to the reconstruction's unknowns (one change at a time)\n\n"
-        "Deck start, LSODA; 'end' values are means over the last 20 s reached.\n\n"
-        + sweep_table(deck) + "\n")

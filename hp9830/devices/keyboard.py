@@ -18,6 +18,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..infiles import NotText, read_text
+
 KEYS = {"EXECUTE", "STOP", "CONT", "LEFT", "RIGHT", "UP", "DOWN", "SPACE", "CLEAR", "RUN",
         "END", "STEP"}
 
@@ -102,10 +104,12 @@ class Keyboard:
     @classmethod
     def from_file(cls, path: Path) -> "Keyboard":
         try:
-            data = Path(path).read_bytes()
+            text = read_text(path)
         except OSError as err:
             raise ScriptError(f"cannot read keyboard script {path}: {err.strerror}") from None
-        return cls.from_text(data.decode("utf-8", errors="replace"))
+        except NotText as err:
+            raise ScriptError(f"keyboard script {err}") from None
+        return cls.from_text(text)
 
     @classmethod
     def from_lines(cls, lines: list[str]) -> "Keyboard":

@@ -72,7 +72,12 @@ def draw_image(moves: Iterable[Sequence[int]], width: int = WIDTH_PX, height: in
     """The sheet as an RGB(A) pillow image."""
     mode = "RGB" if background else "RGBA"
     img = Image.new(mode, (width, height), background or (0, 0, 0, 0))
-    draw = ImageDraw.Draw(img)
+    _draw(ImageDraw.Draw(img), moves, width, height, ink, line_px)
+    return img
+
+
+def _draw(draw: ImageDraw.ImageDraw, moves: Iterable[Sequence[int]], width: int, height: int,
+          ink, line_px: int) -> None:
     segs, dots = segments(moves)
     for x0, y0, x1, y1 in segs:
         draw.line([to_px(x0, y0, width, height), to_px(x1, y1, width, height)],
@@ -81,13 +86,20 @@ def draw_image(moves: Iterable[Sequence[int]], width: int = WIDTH_PX, height: in
     for x, y in dots:
         px, py = to_px(x, y, width, height)
         draw.ellipse([px - r, py - r, px + r, py + r], fill=ink)
-    return img
 
 
 def png_bytes(moves: Iterable[Sequence[int]]) -> bytes:
-    """PNG file contents of one sheet."""
+    """PNG file contents of one sheet.
+
+    The same pixels as ``draw_image`` (the drawing is not antialiased, so a sheet has two
+    colours), drawn on a two-entry palette image: a tenth of the encoding time of RGB and
+    smaller files.  Pillow writes no time stamp, so the bytes depend on the moves alone.
+    """
+    img = Image.new("P", (WIDTH_PX, HEIGHT_PX), 0)
+    img.putpalette([255, 255, 255, *INK])
+    _draw(ImageDraw.Draw(img), moves, WIDTH_PX, HEIGHT_PX, 1, 2)
     buf = io.BytesIO()
-    draw_image(moves).save(buf, format="PNG")
+    img.save(buf, format="PNG", compress_level=6)
     return buf.getvalue()
 
 

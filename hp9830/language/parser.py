@@ -91,6 +91,7 @@ def enter_line(program: Program, raw: str) -> None:
 
 def parse_statement(text: str) -> ast.Statement:
     """Parse one blank-free statement; raise BasicError with the machine's entry error."""
+    text = text.replace("\u2191", "^")     # the ↑ key is character 94, in quotes too
     if text.startswith("REM"):
         return ast.Rem(text[3:])
     command = parse_command(text)

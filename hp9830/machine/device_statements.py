@@ -58,11 +58,14 @@ class DeviceStatements:
 
     def print_list(self, items) -> None:
         layout = self.print_layout
+        printed = len(self.printer.lines)
         try:
             layout.end(self._place(layout, items, before_number=self._recoverable_in_print))
         except BasicError:
             layout.terminate()
             raise
+        if len(self.printer.lines) > printed and self.printer.lines[-1] == "":
+            self.display.show("")   # an empty PRINT line empties the display (MAT PRINT's do not)
 
     def _recoverable_in_print(self, layout: PrintLayout) -> None:
         """A recoverable error inside PRINT: the part already built is printed at once; the

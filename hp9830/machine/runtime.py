@@ -28,6 +28,7 @@ from .operator import OperatorPanel
 from .state import Halt
 from .memory import free_words_running, named_function_words, stored_program_words
 from .storage import NumArray, StrVar
+from .watchdog import TimeUp, alarm
 
 
 #: characters of a DISP line kept (the display shows the first 32)
@@ -38,6 +39,14 @@ FN_NESTING = 60
 
 class RunLimit(Exception):
     """The step or time limit stopped a runaway program."""
+
+
+class Interrupted(Exception):
+    """Ctrl-C stopped the run, as the STOP key does; ``line`` is the line it was in."""
+
+    def __init__(self, line: int | None) -> None:
+        super().__init__(f"stopped in line {line}" if line is not None else "stopped")
+        self.line = line
 
 
 class Machine(OperatorPanel, DeviceStatements, Commands):
@@ -59,6 +68,7 @@ class Machine(OperatorPanel, DeviceStatements, Commands):
         self.cassette = None
         self.max_steps = max_steps
         self.timeout = timeout
+        self.deadline: float | None = None
         self.auto_cont = auto_cont
         self.arith = Arithmetic()
         self.number_format = NumberFormat("STANDARD")
@@ -197,7 +207,7 @@ class Machine(OperatorPanel, DeviceStatements, Commands):
     def _execute(self, pc: int) -> Halt:
         ops, lines, arith = self.ops, self.lines, self.arith
         count = len(ops)
-        deadline = time.monotonic() + self.timeout if self.timeout else None
+        deadline = self.deadline
         steps = self.steps
         limit = self.max_steps
         single, self.single_step = self.single_step, False      # the STEP key: one line
@@ -246,6 +256,11 @@ class Machine(OperatorPanel, DeviceStatements, Commands):
         except (KeyboardWait, ScriptError) as wait:
             wait.line = lines[pc].number
             raise
+        except KeyboardInterrupt:
+            raise Interrupted(lines[min(pc, count - 1)].number if lines else None) from None
+        except TimeUp:
+            where = f" in line {lines[min(pc, count - 1)].number}" if lines else ""
+            raise RunLimit(f"time limit of {self.timeout} s reached{where}") from None
         finally:
             self.steps = steps
             self.running = False
@@ -257,6 +272,22 @@ class Machine(OperatorPanel, DeviceStatements, Commands):
 
     def run(self) -> Halt:
         """Press RUN, then answer every wait from the keyboard script."""
+        return self.supervise(self._run)
+
+    def supervise(self, work: Callable[[], Halt]) -> Halt:
+        """``work()`` (``_run``, ``attend``) under the time limit, which covers the whole of
+        it, CONTs included, and holds inside long statements (``watchdog``); Ctrl-C
+        raises ``Interrupted`` with the line it hit."""
+        self.deadline = time.monotonic() + self.timeout if self.timeout else None
+        try:
+            with alarm(self.timeout):
+                return work()
+        except TimeUp:
+            raise RunLimit(f"time limit of {self.timeout} s reached") from None
+        except KeyboardInterrupt:
+            raise Interrupted(None) from None
+
+    def _run(self) -> Halt:
         self.display.show("RUN")
         self.display.show("")
         try:

@@ -22,7 +22,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import layout
-from .inputs import InputError, content_lines, parse_numbers, read_text, square_matrix
+from .inputs import (InputError, content_lines, parse_numbers, positive_int, read_text,
+                     square_matrix, tolerance)
 from .leverrier import Resolvent, leverrier_faddeev
 from .partial_fractions import Term, cluster_roots, real_terms, residues
 
@@ -172,9 +173,11 @@ def main(argv: list[str] | None = None) -> int:
     mode.add_argument("--json", action="store_true", help="print the results as JSON")
     mode.add_argument("--data", action="store_true",
                       help="print Φ(t)'s coefficient matrices as HP 9830A DATA lines (ICRESP layout)")
-    parser.add_argument("--data-start", type=int, default=30, help="first DATA line number (30)")
-    parser.add_argument("--data-step", type=int, default=10, help="DATA line number step (10)")
-    parser.add_argument("--root-tol", type=float, default=1e-5,
+    parser.add_argument("--data-start", type=positive_int, default=30,
+                        help="first DATA line number (30)")
+    parser.add_argument("--data-step", type=positive_int, default=10,
+                        help="DATA line number step (10)")
+    parser.add_argument("--root-tol", type=tolerance, default=1e-5,
                         help="relative distance under which eigenvalues count as repeated (1e-5)")
     args = parser.parse_args(argv)
     try:

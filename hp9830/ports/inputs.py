@@ -1,10 +1,13 @@
 """Reading the ports' small text input files, with errors that name the line."""
 from __future__ import annotations
 
+import argparse
 import re
 from pathlib import Path
 
 import numpy as np
+
+from .. import infiles
 
 _SEPARATORS = re.compile(r"[\s,]+")
 
@@ -63,6 +66,30 @@ def square_matrix(rows: list[tuple[int, list[float]]], what: str = "the matrix")
 def read_text(path: str) -> str:
     """The file's text; an unreadable file raises :class:`InputError`."""
     try:
-        return Path(path).read_text()
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(0, f"cannot read {path}: {exc}") from None
+        return infiles.read_text(Path(path))
+    except OSError as exc:
+        raise InputError(0, f"cannot read {path}: {exc.strerror}") from None
+    except infiles.NotText as exc:
+        raise InputError(0, str(exc)) from None
+
+
+def positive_int(text: str) -> int:
+    """An argparse type: a whole number of at least 1."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, not {text}")
+    return value
+
+
+def tolerance(text: str) -> float:
+    """An argparse type: a finite number of at least 0."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not 0 <= value < float("inf"):
+        raise argparse.ArgumentTypeError(f"must be a finite number of at least 0, not {text}")
+    return value

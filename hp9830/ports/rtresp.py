@@ -29,7 +29,7 @@ import numpy as np
 
 from . import layout
 from .basmat import thesis_order
-from .inputs import InputError, content_lines, parse_numbers, read_text, square_matrix
+from .inputs import InputError, content_lines, parse_numbers, read_text, square_matrix, tolerance
 from .leverrier import leverrier_faddeev
 from .partial_fractions import Residue, Term, cluster_roots, derivative, real_terms, residues  # noqa: F401
 
@@ -183,7 +183,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", action="store_true", help="print the results as JSON")
     parser.add_argument("--derivative", action="store_true",
                         help="give the terms of dx/dt (t > 0), as the thesis did by hand for Figure 6-6")
-    parser.add_argument("--root-tol", type=float, default=1e-5,
+    parser.add_argument("--root-tol", type=tolerance, default=1e-5,
                         help="relative distance under which roots count as repeated (1e-5)")
     args = parser.parse_args(argv)
     try:
