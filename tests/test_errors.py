@@ -107,8 +107,9 @@ def test_binary_junk_as_program(tmp_path: Path) -> None:
     prog = write(tmp_path / "junk.bas", bytes(range(256)) * 4 + b"\x00\xff\xfe\n\x89\x90\n")
     proc = cli("run", str(prog), "--outdir", str(tmp_path / "out"), cwd=tmp_path)
     no_traceback(proc)
-    assert proc.returncode == 1
-    assert "ERROR" in proc.stderr
+    assert proc.returncode == 2                  # a binary file is refused, not typed in
+    assert "binary file" in proc.stderr
+    assert not (tmp_path / "out").exists()
 
 
 def test_binary_junk_api() -> None:
