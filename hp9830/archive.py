@@ -269,8 +269,8 @@ def recorded_statuses(readme: Path) -> dict[str, str]:
     if readme.exists():
         for line in readme.read_text(encoding="utf-8").splitlines():
             cells = [c.strip() for c in line.strip().strip("|").split("|")]
-            if line.startswith("| ") and len(cells) == 6 and cells[0] not in ("run", "---"):
-                statuses[cells[0]] = cells[5]
+            if line.startswith("| ") and len(cells) >= 6 and cells[0] != "run":
+                statuses[cells[0]] = cells[-1]       # the agreement may hold more cells
     return statuses
 
 

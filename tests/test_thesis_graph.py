@@ -198,6 +198,6 @@ def test_figure_8_9_orbiter_diverges():
 
 
 # ---- regression snapshots -------------------------------------------------------------
-
+@pytest.mark.parametrize("answers", RUNS)
 def test_whole_output_equals_snapshot(results, answers):
     check_snapshot(answers, results[answers])
