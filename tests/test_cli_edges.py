@@ -231,3 +231,12 @@ def test_internal_errors_are_one_line_exit_3(tmp_path: Path) -> None:
                           text=True, timeout=60)
     assert done.returncode == 3
     assert "internal error" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_the_suite_collects_from_another_folder(tmp_path: Path) -> None:
+    """No test module reads a path relative to the working directory when imported."""
+    done = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q",
+                           "-p", "no:cacheprovider", str(ROOT / "tests")], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    assert "error" not in done.stdout.splitlines()[-1].lower()
