@@ -2,7 +2,7 @@
 status column, relative paths only; and the committed ``outputs/`` as it regenerates.
 
 The runs here are small (FDBK runs, a port, the root loci) in a copy of the repository's
-layout.
+layout; ``test_committed_archive_*`` check what the full regeneration committed.
 """
 from __future__ import annotations
 
@@ -107,3 +107,26 @@ def test_plot_png_is_a_small_palette_image_of_the_same_pixels() -> None:
     assert img.mode == "P" and img.size == (render.WIDTH_PX, render.HEIGHT_PX)
     reference = render.draw_image(moves)
     assert img.convert("RGB").tobytes() == reference.tobytes()
+
+
+# ---- the committed archive ------------------------------------------------------------------------
+COMMITTED = ROOT / "outputs"
+
+
+def test_committed_archive_names_no_machine_and_no_time() -> None:
+    for path in sorted(COMMITTED.rglob("*")):
+        if path.suffix in (".txt", ".md", ".json", ".svg", ".log", ".csv"):
+            text = path.read_text(encoding="utf-8")
+            name = path.relative_to(ROOT)
+            assert "\r" not in text, f"{name}: CR LF line ends"
+            assert not re.search(r"(/work/|/home/|/tmp/|/Users/|[A-Z]:\\\\)", text), name
+            assert not STAMP.search(text), f"{name}: a date or a time"
+
+
+def test_committed_archive_status_is_true() -> None:
+    """Every run in outputs/README.md was regenerated and ended as documented."""
+    status = statuses(COMMITTED / "README.md")
+    from hp9830.archive import collect_jobs
+    names = [job.name for job in collect_jobs(ROOT / "programs", 60)]
+    assert sorted(status) == sorted(names)
+    assert all(value.startswith("ok") for value in status.values()), status
