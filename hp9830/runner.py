@@ -36,6 +36,7 @@ from . import roms  # noqa: F401  (registers the plug-in ROMs' statements)
 from .language.listing import list_line
 from .language.parser import Program, parse_program
 from .machine.runtime import Interrupted, KeyboardWait, Machine, RunLimit
+from .arguments import parse_arguments
 
 #: where ``hp9830 run`` writes when no --outdir is given (outputs/ is the archive's)
 DEFAULT_RUNS = Path("runs")
@@ -195,10 +196,9 @@ def main(argv: list[str]) -> int:
 
 
 def _main(argv: list[str]) -> int:
-    try:
-        args = _parser().parse_args(argv)
-    except SystemExit as exit_:
-        return 0 if exit_.code == 0 else 2
+    args = parse_arguments(_parser(), argv)
+    if isinstance(args, int):
+        return args
     try:
         source = read_program(args.program)
     except OSError as err:

@@ -20,6 +20,8 @@ from .devices import cassette
 from .devices.cassette import CassetteDrive, CassetteError, TapeError, TapeImage
 from .machine import program_words as pw
 from .machine.formatting import format_number
+from .roms.cassette import program_file_words
+from .arguments import parse_arguments
 
 
 def tlist_text(image: TapeImage) -> str:
@@ -70,16 +72,6 @@ def store_program(image: TapeImage, number: int, source: str) -> list[str]:
     return entry_error_text(program).splitlines()
 
 
-def program_file_words(program) -> list[int]:
-    """The words of a program held in the emulator (its lines as LIST shows them)."""
-    from .language.listing import list_line
-    pairs = []
-    for line in program.ordered():
-        text = list_line(line)
-        pairs.append((line.number, text.split(" ", 1)[1] if " " in text else ""))
-    return pw.encode_program(pairs)
-
-
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="hp9830 tape", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -100,10 +92,9 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str]) -> int:
-    try:
-        args = _parser().parse_args(argv)
-    except SystemExit as exit_:
-        return 0 if exit_.code == 0 else 2
+    args = parse_arguments(_parser(), argv)
+    if isinstance(args, int):
+        return args
     try:
         if args.action == "new":
             if args.tape.exists():

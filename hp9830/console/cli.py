@@ -28,6 +28,7 @@ import tempfile
 from pathlib import Path
 
 from ..outfiles import write_atomic
+from ..arguments import parse_arguments
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -45,10 +46,9 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str]) -> int:
-    try:
-        args = _parser().parse_args(argv)
-    except SystemExit as exit_:
-        return 0 if exit_.code == 0 else 2
+    args = parse_arguments(_parser(), argv)
+    if isinstance(args, int):
+        return args
     try:
         return _console(args)
     except KeyboardInterrupt:          # Ctrl-C outside the terminal's own handling

@@ -40,6 +40,7 @@ def _number(machine, x, expr) -> int:
 
 
 def program_file_words(program) -> list[int]:
+    """The words of a program held in the emulator (its lines as LIST shows them)."""
     pairs = []
     for line in program.ordered():
         text = list_line(line)
