@@ -72,9 +72,9 @@ def _console(args: argparse.Namespace) -> int:
         return 2
     drive = None
     if args.tape is not None:
-        from ..devices.cassette import CassetteDrive, TapeError, TapeImage
+        from ..devices.cassette import TapeError, drive_with
         try:
-            drive = CassetteDrive(TapeImage.read(args.tape) if args.tape.exists() else TapeImage())
+            drive = drive_with(args.tape)
         except TapeError as err:
             print(f"hp9830 console: {err}", file=sys.stderr)
             return 2

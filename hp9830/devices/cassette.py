@@ -333,3 +333,9 @@ class CassetteDrive:
                             secure, f.header.bookkeeping)
         self._tape().store(f, header, words)
         self.changed = True
+
+
+def drive_with(path: Path) -> CassetteDrive:
+    """The drive with the cassette image at ``path`` in it (a blank cassette if there is
+    no such file yet); TapeError if the file is not a good tape image."""
+    return CassetteDrive(TapeImage.read(path) if path.exists() else TapeImage())
