@@ -89,7 +89,7 @@ EXPECTED: dict[str, Outcome] = {
     "P026": Outcome({"26.1": "P", "26.2": "P"}, "END PROGRAM 26"),
     "P027": Outcome({"27.1": "P", "27.2": "P", "27.3": "P", "27.4": "P", "27.5": ""},
                     # the firmware's own run finds 11 (the cancellation rule of its subtraction)
-                    "END PROGRAM 27", snapshot_printed=("COMPUTED ACCURACY =  11   DECIMAL DIGITS.",)),
+                    "END PROGRAM 27", printed=("COMPUTED ACCURACY =  11   DECIMAL DIGITS.",)),
     # ERROR 103 halts; CONT supplies +-9.99999999999E99 (oracle err_div_zero)
     "P028": Outcome({"28.1": "P", "28.2": "P", "28.3": "P"}, "END PROGRAM 28",
                     printed=("VALUE SUPPLIED =  9.99999E+99", "VALUE SUPPLIED = -9.99999E+99",
