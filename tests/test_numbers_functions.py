@@ -17,13 +17,20 @@ from hypothesis import strategies as st
 from hp9830.numbers import functions as F
 from hp9830.numbers.arithmetic import div
 
-GOLDEN = Path(__file__).parent / "firmware" / "numbers"
+TESTS = Path(__file__).parent
+GOLDEN = TESTS / "firmware" / "numbers"
+
+
+def printout(name: str) -> str:
+    """A firmware printout: the third corpus's ``fn_*`` runs, or a probe of ours."""
+    folder = TESTS / "oracle3" if name.startswith("fn_") else GOLDEN
+    return (folder / f"{name}.printer.txt").read_text(encoding="utf-8")
 
 
 def pairs(name: str) -> list[tuple[Decimal, Decimal]]:
     """(argument, result) lines of a probe that prints ``A, F(A)``."""
     out = []
-    for line in (GOLDEN / f"{name}.printer.txt").read_text(encoding="utf-8").splitlines():
+    for line in printout(name).splitlines():
         fields = line.split()
         if len(fields) == 2:
             out.append((Decimal(fields[0]), Decimal(fields[1])))
@@ -32,7 +39,7 @@ def pairs(name: str) -> list[tuple[Decimal, Decimal]]:
 
 def triples(name: str) -> list[tuple[Decimal, Decimal, Decimal]]:
     """(A, B, A↑B) of a probe that prints ``A, B`` and then ``A↑B`` on the next line."""
-    lines = [l.split() for l in (GOLDEN / f"{name}.printer.txt").read_text(encoding="utf-8").splitlines()]
+    lines = [l.split() for l in printout(name).splitlines()]
     return [(Decimal(lines[i][0]), Decimal(lines[i][1]), Decimal(lines[i + 1][0]))
             for i in range(0, len(lines) - 1, 2) if len(lines[i]) == 2 and len(lines[i + 1]) == 1]
 
