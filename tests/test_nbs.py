@@ -57,11 +57,11 @@ EXPECTED: dict[str, Outcome] = {
                              "                   Z$ = 18 CHARACTERS LONG",
                              "1              2              3              4")),
     "P009": Outcome(quiet("9.1", "9.2", "9.3", "9.4", "9.5", "9.6", "9.7", "9.8"), "END PROGRAM 9",
-                    snapshot_printed=("   ACTUAL:     * 1    *       *-23   *       * 456  *",
+                    printed=("   ACTUAL:     * 1    *       *-23   *       * 456  *",
                              "   ACTUAL: 0     0     1    -12    123  -1234     12345   -123456",
                              " .1             0.1           -.1            -0.1")),
     "P010": Outcome(quiet("10.1", "10.2", "10.3", "10.4", "10.5", "10.6", "10.7", "10.8"),
-                    "END PROGRAM 10", snapshot_printed=("1E09            1.E+9          1000000000",
+                    "END PROGRAM 10", printed=("1E09            1.E+9          1000000000",
                                                "* 1.23456E+32   *")),
     "P011": Outcome(quiet("11.1", "11.2", "11.3", "11.4"), "END PROGRAM 11",
                     printed=("-0.00           0              0",)),
@@ -85,7 +85,7 @@ EXPECTED: dict[str, Outcome] = {
     "P024": Outcome({"24.1": "P", "24.2": "P", "23.3": "P", "24.4": "P"}, "END PROGRAM 24"),
     # 0^0 is ERROR 53, not continuable (oracle err_zero_zero_power)
     "P025": Outcome({"25.1": "P", "25.2": "P", "25.3": ""}, "ERROR 53 IN LINE 2450",
-                    snapshot_printed=("8               1              1             TEST PASSES",)),
+                    printed=("8               1              1             TEST PASSES",)),
     "P026": Outcome({"26.1": "P", "26.2": "P"}, "END PROGRAM 26"),
     "P027": Outcome({"27.1": "P", "27.2": "P", "27.3": "P", "27.4": "P", "27.5": ""},
                     # the firmware's own run finds 11 (the cancellation rule of its subtraction)
@@ -127,7 +127,7 @@ EXPECTED: dict[str, Outcome] = {
     "P097": Outcome({"97.1": ""}, "ERROR 49 IN LINE 230"),
     # "F" is the fixed warning line 180; every reply is accepted
     "P107": Outcome({"107.1": "FP"}, "END PROGRAM 107",
-                    snapshot_printed=(" 1.23000E-9     1.23000E-09   PASS", " 1.23457E+19    1.23457E+19   PASS")),
+                    printed=(" 1.23000E-9     1.23000E-09   PASS", " 1.23457E+19    1.23457E+19   PASS")),
     "P114": Outcome({"114.1": "P"}, "END PROGRAM 114"),
     "P115": Outcome({"115.1": "P", "115.2": ""}, "END PROGRAM 115",
                     printed=("-1234567890.1  -1234567891    -1234567891",)),
@@ -135,7 +135,7 @@ EXPECTED: dict[str, Outcome] = {
     "P117": Outcome({"117.1": "P"}, "END PROGRAM 117"),
     "P118": Outcome({"118.1": ""}, "ERROR 52 IN LINE 240"),
     "P119": Outcome({"119.1": "P"}, "END PROGRAM 119"),
-    # COS(0) in RAD: undetermined on the machine, see EXPECTED.md
+    # COS(0) in RAD is 1 (an exact quarter turn), as on the firmware
     "P120": Outcome({"120.1": "P"}, "END PROGRAM 120"),
     "P121": Outcome({"121.1": "P"}, "END PROGRAM 121"),
     "P124": Outcome({"124.1": "P"}, "END PROGRAM 124"),
@@ -157,7 +157,7 @@ EXPECTED: dict[str, Outcome] = {
     # PASSED lines are printed unconditionally; the pairs are judged by eye
     "P203": Outcome({"203.1": "P", "203.2": "P", "203.3": "P"}, "END PROGRAM 203",
                     entry_errors=tuple(E6.format(n) for n in (580, 800, 1170, 1270, 1290)),
-                    snapshot_printed=("A              A              A              A              B",
+                    printed=("A              A              A              A              B",
                              "              GH", "     AB", "     CD", " " * 71 + "G")),
 }
 
@@ -232,6 +232,37 @@ def test_printed_and_shown_lines_come_from_the_firmware() -> None:
             assert name in FIRMWARE_RUNS, f"{name}: printed/shown without a firmware run"
         if name in FIRMWARE_RUNS:
             assert not (want.snapshot_printed or want.snapshot_shown), name
+
+
+def recorded_sources() -> dict[str, tuple[str, str]]:
+    """run -> (sha256 of the program, of the keyboard script or "-") the firmware ran."""
+    rows = (ln.split() for ln in (FIRMWARE / "SOURCES.txt").read_text(encoding="utf-8").splitlines()
+            if ln.strip() and not ln.startswith("#"))
+    return {name: (program, script) for name, program, script in rows}
+
+
+def sha256(path: Path) -> str:
+    import hashlib
+    return hashlib.sha256(path.read_bytes()).hexdigest() if path.exists() else "-"
+
+
+def test_firmware_runs_are_of_the_programs_held_here() -> None:
+    """Each recorded run was made from the program and script in tests/nbs, unchanged since."""
+    sources = recorded_sources()
+    assert set(sources) <= set(FIRMWARE_RUNS)
+    for name, (program, script) in sources.items():
+        assert sha256(NBS / f"{name}.bas") == program, name
+        assert sha256(NBS / f"{name}.inputs") == script, name
+
+
+@pytest.mark.parametrize("name", FIRMWARE_RUNS)
+def test_firmware_run_is_whole(name: str) -> None:
+    """Printer, display and timing of a run that ended by itself, and refused lines as typed."""
+    timing = firmware(name, "timing")
+    assert firmware(name, "display") and timing and "timeout" not in timing, name
+    typed = set((NBS / f"{name}.bas").read_text(encoding="utf-8").splitlines())
+    refused = [ln for ln in firmware(name, "entry_errors").splitlines() if ln and "=> " not in ln]
+    assert all(ln in typed for ln in refused), name
 
 
 @pytest.mark.parametrize("name", FIRMWARE_RUNS)
