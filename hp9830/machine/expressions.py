@@ -19,6 +19,7 @@ from ..numbers.errors import Recoverable
 from ..numbers.functions import whole_power
 from ..numbers.logarithms import POWER_BY_PRODUCTS
 
+from . import operations
 from .state import MachineState
 
 Num = Callable[[], Decimal]
@@ -73,6 +74,17 @@ class ExpressionCompiler:
         finally:
             self.parameter = outer
 
+    def operand(self, node) -> operations.Operand:
+        """An operator's operand: a simple variable (not a DEF FN parameter) or a constant
+        as itself, anything else compiled to its closure."""
+        while isinstance(node, ast.Paren):
+            node = node.inner
+        if isinstance(node, ast.Var) and (self.parameter is None or self.parameter[0] != node.name):
+            return ("var", node.name)
+        if isinstance(node, ast.Num):
+            return ("const", node.value)
+        return ("expr", self.number(node))
+
     def _var(self, node: ast.Var) -> Num:
         scalars, name = self.m.scalars, node.name
         if self.parameter is not None and self.parameter[0] == name:
@@ -105,11 +117,12 @@ class ExpressionCompiler:
         return lambda: ONE if operand() == 0 else ZERO
 
     def _binary(self, node: ast.Binary) -> Num:
-        left, right = self.number(node.left), self.number(node.right)
         a = self.m.arith
         op = node.op
         if op in OPERATIONS:
-            return _operation(OPERATIONS[op], op == "-", node, left, right, a.recover)
+            return operations.operation(OPERATIONS[op], op == "-", self.operand(node.left),
+                                        self.operand(node.right), self.m.scalars, a.recover)
+        left, right = self.number(node.left), self.number(node.right)
         if op == "^":
             exponent = node.right.value if isinstance(node.right, ast.Num) else None
             if exponent is not None and exponent == exponent.to_integral_value() \
@@ -125,22 +138,16 @@ class ExpressionCompiler:
         return lambda: ONE if relation(compare(left(), right())) else ZERO
 
     def _call(self, node: ast.Call) -> Num:
-        arg = self.number(node.arg)
         m = self.m
+        a = self.m.arith
+        plain = PLAIN_FUNCTIONS.get(node.func)
+        if plain is not None and node.func not in ROM_FUNCTIONS:
+            # no angle mode, no state: called directly
+            return operations.function(plain, self.operand(node.arg), m.scalars, a.recover)
+        arg = self.number(node.arg)
         if node.func in ROM_FUNCTIONS:
             rom = ROM_FUNCTIONS[node.func]
             return lambda: rom(m, arg())
-        a = self.m.arith
-        plain = PLAIN_FUNCTIONS.get(node.func)
-        if plain is not None:                   # no angle mode, no state: called directly
-            recover = a.recover
-
-            def function() -> Decimal:
-                try:
-                    return plain(arg())
-                except Recoverable as r:
-                    return recover(r.code, r.value)
-            return function
         f = {"SIN": a.sin, "COS": a.cos, "TAN": a.tan, "ATN": a.atn, "RND": a.rnd}[node.func]
         return lambda: f(arg())
 
@@ -178,34 +185,6 @@ class ExpressionCompiler:
 #: the operators, computed by the arithmetic unit's own functions (a difference is the
 #: sum with the subtrahend's sign changed)
 OPERATIONS = {"+": arithmetic.add, "-": arithmetic.add, "*": arithmetic.mul, "/": arithmetic.div}
-
-
-def _operation(f, negate_right: bool, node, left: Num, right: Num, recover) -> Num:
-    """One operator as a closure; a recoverable error gives the substitute value and is
-    noted for the statement's end (``recover``)."""
-    if isinstance(node.right, ast.Num):          # a constant operand is not a call
-        constant = -node.right.value if negate_right else node.right.value
-
-        def with_constant() -> Decimal:
-            try:
-                return f(left(), constant)
-            except Recoverable as r:
-                return recover(r.code, r.value)
-        return with_constant
-    if negate_right:
-        def difference() -> Decimal:
-            try:
-                return f(left(), -right())
-            except Recoverable as r:
-                return recover(r.code, r.value)
-        return difference
-
-    def operation() -> Decimal:
-        try:
-            return f(left(), right())
-        except Recoverable as r:
-            return recover(r.code, r.value)
-    return operation
 
 
 def _whole_power(left: Num, n: int, recover) -> Num:

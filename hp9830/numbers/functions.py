@@ -64,12 +64,8 @@ def ranged(v: Decimal) -> Decimal:
     return v
 
 
-def sqr(x: Decimal) -> Decimal:
-    if not x:
-        return ZERO
-    if x.is_signed():
-        raise BasicError(52)
-    return square_root(x)
+#: SQR: 0 for 0, ERROR 52 for a negative x
+sqr = square_root
 
 
 def exp(x: Decimal) -> Decimal:

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from decimal import Context, Decimal
 
+from .value import QUANTUM
+
 #: one register: 12 digits; ``UNIT`` is the mantissa of 1 (1.00000000000)
 FULL = 10 ** 12
 UNIT = 10 ** 11
@@ -16,12 +18,21 @@ _EXACT = Context(prec=40, Emax=999999, Emin=-999999, traps=[])
 _scaleb = _EXACT.scaleb
 #: x * 10^k, exactly
 scaleb = _scaleb
+#: below this a mantissa times a power of ten is exact in any context of 25 digits or
+#: more (the thread's context the arithmetic unit needs, see ``arithmetic``)
+_SHORT = 10 ** 24
+
+# Decimal's operators are several times cheaper than its methods and its constructor from
+# an int: a conversion multiplies by a power of ten from ``QUANTUM``.  The product of a
+# value of at most 12 digits (or of a Python int below 10^24) by 10^k is exact in the
+# thread's context of 25 or more digits, so it is the same number scaleb gives.
 
 
 def parts(x: Decimal) -> tuple[bool, int, int]:
     """(negative, mantissa, exponent) of a non-zero value of at most 12 digits."""
     e = x.adjusted()
-    m = int(_scaleb(x, 11 - e))
+    power = QUANTUM.get(11 - e)
+    m = int(x * power) if power is not None else int(_scaleb(x, 11 - e))
     return (m < 0, -m if m < 0 else m, e)
 
 
@@ -29,4 +40,6 @@ def value(negative: bool, mantissa: int, exponent: int) -> Decimal:
     """The value +-mantissa * 10^(exponent-11) (the mantissa may have any length)."""
     if not mantissa:
         return Decimal(0)
+    if -_SHORT < mantissa < _SHORT and -249 < exponent < 260:
+        return QUANTUM[exponent - 11] * (-mantissa if negative else mantissa)
     return _scaleb(Decimal(-mantissa if negative else mantissa), exponent - 11)

@@ -20,14 +20,26 @@ from __future__ import annotations
 from decimal import Decimal
 from math import isqrt
 
+from .errors import BasicError
 from .registers import FULL, scaleb as _scaleb
+from .value import QUANTUM, ZERO
+
+# The conversions multiply by powers of ten (``QUANTUM``): exact for these short values in
+# the thread's context (see ``registers``) and several times cheaper than scaleb.
 
 
 def square_root(x: Decimal) -> Decimal:
-    """SQR(x) for x > 0, as the firmware's digits come out."""
+    """SQR(x) as the firmware's digits come out: 0 for 0, ERROR 52 for x < 0."""
+    if not x:
+        return ZERO
+    if x.is_signed():
+        raise BasicError(52)
     e = x.adjusted()
-    m = int(_scaleb(x, 11 - e))
     exponent = e >> 1
+    if -199 <= e <= 199:                # any product of two machine values
+        m = int(x * QUANTUM[11 - e])
+    else:
+        m = int(_scaleb(x, 11 - e))
     # the radicand times five, shifted one digit (odd exponent) or two, rounded: R0 =
     # (5m + 5) // 10 = (m + 1) // 2, or (5m + 50) // 100 = (m + 10) // 20
     t = ((m + 1) >> 1 if e & 1 else (m + 10) // 20) * 200000000
@@ -35,9 +47,16 @@ def square_root(x: Decimal) -> Decimal:
     q = isqrt(t)
     r = (t - q * q) * 50
     if not r:                                   # exact: the routine stopped early
-        if q >= 10000000000:
-            return _scaleb(Decimal(q * 10), exponent - 10)
-        return _scaleb(Decimal(q * 100), exponent - 11)
+        root = q * 100
+    else:
+        root = _last_digits(q, r)
+    if -199 <= e <= 199:
+        return QUANTUM[exponent - 11] * root
+    return _scaleb(Decimal(root), exponent - 11)
+
+
+def _last_digits(q: int, r: int) -> int:
+    """The root's 12 digits from the ten exact ones (q) and the remainder register r."""
     # 11th digit: the marker 5 has left the register; the subtrahend is q*10 + count, so
     # c subtractions take c*b + c(c-1)/2, each allowed while it leaves the rest positive
     b = q * 10
@@ -51,12 +70,12 @@ def square_root(x: Decimal) -> Decimal:
     r -= taken
     x = b + c
     if x == r:
-        return _scaleb(Decimal(x * 10), exponent - 11)
+        return x * 10
     r = r * 10 % FULL
     # 12th digit: the counting digit is outside the register as well: subtrahend x
     c = (r - 1) // x
     if c > 9:
         c = 9
     if r - c * x == x:
-        return _scaleb(Decimal(x * 10), exponent - 11)
-    return _scaleb(Decimal(x * 10 + c), exponent - 11)
+        return x * 10
+    return x * 10 + c
