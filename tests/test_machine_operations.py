@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from hp9830.machine import operations
 from hp9830.numbers import arithmetic
 from hp9830.numbers.errors import BasicError, Recoverable
-from hp9830.numbers.functions import exp, sqr
+from hp9830.numbers.functions import exp, sqr, whole_power
 
 KINDS = ("var", "const", "expr")
 OPERATORS = [(arithmetic.add, False), (arithmetic.add, True), (arithmetic.mul, False),
@@ -103,3 +103,25 @@ def test_functions_of_every_operand_kind(kind: str) -> None:
     with pytest.raises(BasicError) as err:
         operations.function(sqr, ("var", "Y"), {}, lambda c, v: v)()
     assert err.value.code == 40
+
+
+@settings(max_examples=400, deadline=None)
+@given(values, st.sampled_from(["var", "expr"]))
+def test_a_square_is_the_whole_power_two(a: Decimal, kind: str) -> None:
+    """A^2 as one product gives what the power's repeated products give, errors included."""
+    scalars: dict = {}
+    noted: list[int] = []
+    run = operations.square(operand(kind, "A", a, scalars), scalars,
+                            lambda c, v: noted.append(c) or v)
+    try:
+        want, want_noted = whole_power(a, 2), []
+    except Recoverable as r:
+        want, want_noted = r.value, [r.code]
+    got = run()
+    assert (got, str(got), noted) == (want, str(want), want_noted)
+
+
+def test_a_square_evaluates_its_operand_once() -> None:
+    calls = []
+    run = operations.square(("expr", lambda: calls.append(1) or Decimal(3)), {}, lambda c, v: v)
+    assert run() == 9 and calls == [1]

@@ -13,7 +13,8 @@ from decimal import Decimal
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hp9830.numbers.arithmetic import _out_of_range, _quotient, add, aligned_sum, div, mul, scaled_product
+from hp9830.numbers.arithmetic import (_out_of_range, _quotient, add, aligned_sum, compare, div, mul,
+                                      scaled_product)
 from hp9830.numbers.errors import Recoverable
 
 
@@ -59,3 +60,28 @@ def test_one_step_agrees_with_the_general_way(a, b, shift, opposite) -> None:
         assert outcome(mul, a, y) == outcome(scaled_product, a, y)
         if y:
             assert outcome(div, a, y) == outcome(general_quotient, a, y)
+
+
+def compare_by_difference(a: Decimal, b: Decimal) -> int:
+    """The comparison the general way: the sign of the firmware's difference."""
+    if a == b:
+        return 0
+    try:
+        d = add(a, -b)
+    except Recoverable:
+        return 1 if a > b else -1
+    return 1 if d > 0 else (-1 if d < 0 else 0)
+
+
+@settings(max_examples=1000, deadline=None)
+@given(values, values, shifts, st.booleans())
+def test_the_quick_comparisons_agree_with_the_difference(a, b, shift, opposite) -> None:
+    near = b.scaleb(a.adjusted() - b.adjusted() - shift) if b else b
+    if near and not -99 <= near.adjusted() <= 99:
+        near = b
+    if opposite:
+        near = -near
+    one_unit = a + a.copy_sign(1).scaleb(a.adjusted() - 11) if a else a
+    for y in (b, near, -a, a, one_unit, -one_unit, Decimal(0)):
+        assert compare(a, y) == compare_by_difference(a, y)
+        assert compare(y, a) == compare_by_difference(y, a)

@@ -315,6 +315,9 @@ class Compiler:
 
     def _if(self, index, st: ast.If) -> Op:
         test = self.x.condition(st.condition)
+        pos = self.position.get(st.line)
+        if pos is not None:
+            return lambda: pos if test() else None
         go = self.target(st.line)
         return lambda: go() if test() else None
 

@@ -7,6 +7,7 @@ handed to eval/exec.
 """
 from __future__ import annotations
 
+import operator
 from decimal import Decimal
 from typing import Callable
 
@@ -122,20 +123,32 @@ class ExpressionCompiler:
         if op in OPERATIONS:
             return operations.operation(OPERATIONS[op], op == "-", self.operand(node.left),
                                         self.operand(node.right), self.m.scalars, a.recover)
-        left, right = self.number(node.left), self.number(node.right)
+        if op in RELATION_TESTS:
+            holds = self.relation(node)
+            return lambda: ONE if holds() else ZERO
         if op == "^":
             exponent = node.right.value if isinstance(node.right, ast.Num) else None
             if exponent is not None and exponent == exponent.to_integral_value() \
                     and 1 <= exponent <= POWER_BY_PRODUCTS:
-                return _whole_power(left, int(exponent), a.recover)
+                n = int(exponent)
+                if n == 2:                      # A^2 is the one product A*A
+                    return operations.square(self.operand(node.left), self.m.scalars, a.recover)
+                return _whole_power(self.number(node.left), n, a.recover)
+        left, right = self.number(node.left), self.number(node.right)
+        if op == "^":
             power = a.power
             return lambda: power(left(), right())
         if op == "AND":
             return lambda: ONE if (left() != 0) & (right() != 0) else ZERO
         if op == "OR":
             return lambda: ONE if (left() != 0) | (right() != 0) else ZERO
-        relation = NUMBER_RELATIONS[op]
-        return lambda: ONE if relation(compare(left(), right())) else ZERO
+        raise BasicError(6)
+
+    def relation(self, node: ast.Binary) -> Callable[[], bool]:
+        """A relation (=, #, <, >, <=, >=) as a test: the sign of the firmware's difference."""
+        test = RELATION_TESTS[node.op]
+        left, right = self.number(node.left), self.number(node.right)
+        return lambda: test(compare(left(), right()), 0)
 
     def _call(self, node: ast.Call) -> Num:
         m = self.m
@@ -178,6 +191,8 @@ class ExpressionCompiler:
         rom = ROM_CONDITIONS.get(type(node))
         if rom is not None:
             return rom(self, node)
+        if isinstance(node, ast.Binary) and node.op in RELATION_TESTS:
+            return self.relation(node)
         value = self.number(node)
         return lambda: value() != 0
 
@@ -197,8 +212,6 @@ def _whole_power(left: Num, n: int, recover) -> Num:
     return power
 
 
-#: how each relation reads the firmware's comparison (the sign of the difference)
-NUMBER_RELATIONS = {
-    "=": lambda c: c == 0, "#": lambda c: c != 0, "<": lambda c: c < 0,
-    ">": lambda c: c > 0, "<=": lambda c: c <= 0, ">=": lambda c: c >= 0,
-}
+#: how each relation reads the firmware's comparison c (the sign of the difference): test(c, 0)
+RELATION_TESTS = {"=": operator.eq, "#": operator.ne, "<": operator.lt, ">": operator.gt,
+                  "<=": operator.le, ">=": operator.ge}

@@ -12,6 +12,7 @@ from __future__ import annotations
 from decimal import Decimal
 from typing import Callable, Union
 
+from ..numbers.arithmetic import mul
 from ..numbers.errors import BasicError, Recoverable
 
 Num = Callable[[], Decimal]
@@ -162,3 +163,30 @@ def function(f: Callable[[Decimal], Decimal], arg: Operand, scalars: dict[str, D
         except Recoverable as r:
             return recover(r.code, r.value)
     return of_expr
+
+
+def square(arg: Operand, scalars: dict[str, Decimal], recover: Recover) -> Num:
+    """A^2: the power's repeated products for a whole 2 are the one product A*A (A
+    evaluated once)."""
+    if arg[0] == "var":
+        name = arg[1]
+
+        def square_var() -> Decimal:
+            try:
+                x = scalars[name]
+            except KeyError:
+                raise BasicError(40) from None
+            try:
+                return mul(x, x)
+            except Recoverable as r:
+                return recover(r.code, r.value)
+        return square_var
+    value = reader(scalars, arg)
+
+    def square_expr() -> Decimal:
+        try:
+            x = value()
+            return mul(x, x)
+        except Recoverable as r:
+            return recover(r.code, r.value)
+    return square_expr

@@ -36,8 +36,15 @@ class NumArray:
         return self.rows * self.cols
 
     def index(self, i: Decimal, j: Decimal | None = None) -> int:
-        r = subscript(i)
-        c = 1 if j is None else subscript(j)
+        r = _SMALL.get(i)               # ``subscript``, its common case in place
+        if r is None:
+            r = subscript(i)
+        if j is None:
+            c = 1
+        else:
+            c = _SMALL.get(j)
+            if c is None:
+                c = subscript(j)
         if not (1 <= r <= self.work_rows and 1 <= c <= self.work_cols):
             raise BasicError(42)
         return (r - 1) * self.work_cols + (c - 1)

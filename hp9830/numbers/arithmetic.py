@@ -187,6 +187,10 @@ def compare(a: Decimal, b: Decimal) -> int:
     values closer than the larger one's last digit are equal (1 = 0.999999999999)."""
     if a == b:
         return 0
+    if not a or not b or a.is_signed() != b.is_signed() or a.adjusted() == b.adjusted():
+        # the difference cannot vanish: one operand is zero, the two add up in magnitude,
+        # or they differ by at least one unit of their common last digit
+        return 1 if a > b else -1
     try:
         d = add(a, -b)
     except Recoverable:             # beyond the range: the difference's sign is plain

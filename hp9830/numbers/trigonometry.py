@@ -168,11 +168,17 @@ def _vectoring(t: Decimal) -> Decimal:
     counts = []
     for j in range(j0, j0 + 12):
         c = 0
-        while y >= x:
-            s = _round_shift(y, 2 * j) if 2 * j < 12 else 0
-            y -= x
-            x += s
-            c += 1
+        k = 2 * j
+        if k < 12:                  # x gains y shifted right 2j digits, rounded
+            half, d = (5 * 10 ** (k - 1), 10 ** k) if k else (0, 1)
+            while y >= x:
+                s = (y + half) // d
+                y -= x
+                x += s
+                c += 1
+        elif y >= x:                # the shifted y is nothing: x stays
+            c = y // x
+            y -= c * x
         counts.append(c)
         if y >= UNIT:
             x //= 10
