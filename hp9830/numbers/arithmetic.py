@@ -42,6 +42,13 @@ _SUM = Context(prec=12, rounding=ROUND_HALF_UP, Emax=999999, Emin=-999999, traps
 _DIFFERENCE = Context(prec=12, rounding=ROUND_HALF_DOWN, Emax=999999, Emin=-999999, traps=[])
 _CUT = Context(prec=12, rounding=ROUND_DOWN, Emax=999999, Emin=-999999, traps=[])
 _ROUNDED = _SUM
+# their operations, bound once (a bound method looked up on every call costs a good part
+# of a one-step operation)
+_sum_add = _SUM.add
+_difference_add = _DIFFERENCE.add
+_cut_multiply = _CUT.multiply
+_rounded_multiply = _ROUNDED.multiply
+_cut_divide = _CUT.divide
 
 
 def _out_of_range(value: Decimal) -> Decimal:
@@ -70,7 +77,7 @@ def add(a: Decimal, b: Decimal) -> Decimal:
         a, b, ea, eb = b, a, eb, ea
     if ea - eb >= 12:
         return a
-    r = (_SUM if a.is_signed() == b.is_signed() else _DIFFERENCE).add(a, b)
+    r = _sum_add(a, b) if a.is_signed() == b.is_signed() else _difference_add(a, b)
     if r.adjusted() == ea and -88 <= ea <= 98 and r:
         return r
     return _aligned(a, b, ea, eb)
@@ -126,12 +133,12 @@ def mul(a: Decimal, b: Decimal) -> Decimal:
     mantissa product reached 10 (then it is formed again, rounded)."""
     if not a or not b:
         return ZERO
-    r = _CUT.multiply(a, b)
+    r = _cut_multiply(a, b)
     e = r.adjusted()
-    if e > 98 or e < -98:
+    if not -98 <= e <= 98:
         return scaled_product(a, b)
     if e > a.adjusted() + b.adjusted():
-        return _ROUNDED.multiply(a, b)
+        return _rounded_multiply(a, b)
     return r
 
 
@@ -160,9 +167,9 @@ def div(a: Decimal, b: Decimal) -> Decimal:
         raise Recoverable(103, -HUGE if a.is_signed() != b.is_signed() else HUGE)
     if not a:
         return ZERO
-    q = _CUT.divide(a, b)
+    q = _cut_divide(a, b)
     e = q.adjusted()
-    if e > 98 or e < -98:
+    if not -98 <= e <= 98:
         return _out_of_range(_quotient(a, b))
     if e < a.adjusted() - b.adjusted() and _EXACT.multiply(q, b) == a:
         return q.quantize(QUANTUM[e - 10], ROUND_DOWN)

@@ -49,33 +49,28 @@ def square_root(x: Decimal) -> Decimal:
     if not r:                                   # exact: the routine stopped early
         root = q * 100
     else:
-        root = _last_digits(q, r)
+        # 11th digit: the marker 5 has left the register; the subtrahend is q*10 + count,
+        # so c subtractions take c*b + c(c-1)/2, each allowed while it leaves the rest
+        # positive
+        b = q * 10
+        c = (r - 1) // b
+        if c > 9:
+            c = 9
+        taken = c * b + (c * (c - 1) >> 1)
+        while c and taken >= r:
+            c -= 1
+            taken = c * b + (c * (c - 1) >> 1)
+        r -= taken
+        x = b + c
+        if x == r:
+            root = x * 10
+        else:
+            r = r * 10 % FULL
+            # 12th digit: the counting digit is outside the register as well: subtrahend x
+            c = (r - 1) // x
+            if c > 9:
+                c = 9
+            root = x * 10 if r - c * x == x else x * 10 + c
     if -199 <= e <= 199:
         return QUANTUM[exponent - 11] * root
     return _scaleb(Decimal(root), exponent - 11)
-
-
-def _last_digits(q: int, r: int) -> int:
-    """The root's 12 digits from the ten exact ones (q) and the remainder register r."""
-    # 11th digit: the marker 5 has left the register; the subtrahend is q*10 + count, so
-    # c subtractions take c*b + c(c-1)/2, each allowed while it leaves the rest positive
-    b = q * 10
-    c = (r - 1) // b
-    if c > 9:
-        c = 9
-    taken = c * b + (c * (c - 1) >> 1)
-    while c and taken >= r:
-        c -= 1
-        taken = c * b + (c * (c - 1) >> 1)
-    r -= taken
-    x = b + c
-    if x == r:
-        return x * 10
-    r = r * 10 % FULL
-    # 12th digit: the counting digit is outside the register as well: subtrahend x
-    c = (r - 1) // x
-    if c > 9:
-        c = 9
-    if r - c * x == x:
-        return x * 10
-    return x * 10 + c
