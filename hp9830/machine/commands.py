@@ -154,6 +154,7 @@ class Commands:
         self.lines = []
         self.ops = []
         self.scalars.clear()
+        self.unset_scalars.clear()
         self.arrays.clear()
         self.strings.clear()
 

@@ -131,16 +131,26 @@ class Compiler:
         if len(setters) == 1:
             target = st.targets[0]
             if isinstance(target, ast.Var):         # the common X=...: no setter call
-                scalars, name = self.m.scalars, target.name
+                scalars, name, unset = self.m.scalars, target.name, self.m.unset_scalars
 
                 def let_var() -> None:
-                    scalars[name] = value()
+                    try:
+                        scalars[name] = value()
+                    except BasicError:
+                        unset.add(name)             # its room was made before the value
+                        raise
                 return let_var
             setter = setters[0]
             return lambda: setter(value())
+        names = [t.name for t in st.targets if isinstance(t, ast.Var)]
+        unset = self.m.unset_scalars
 
         def multiple() -> None:
-            v = value()
+            try:
+                v = value()
+            except BasicError:
+                unset.update(names)
+                raise
             for s in setters:
                 s(v)
         return multiple

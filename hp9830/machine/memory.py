@@ -326,7 +326,7 @@ def free_words_running(machine, program_words_: int) -> int:
     arrays = [a.capacity for a in machine.arrays.values()]
     strings = [s.size for s in machine.strings.values()]
     return (EMPTY_FREE_WORDS - program_words_
-            - stored_variable_words(len(machine.scalars), arrays, strings)
+            - stored_variable_words(scalar_count(machine), arrays, strings)
             - GOSUB_ENTRY_WORDS * len(machine.gosub_stack)
             - FOR_FRAME_WORDS * len(machine.for_stack))
 
@@ -340,7 +340,15 @@ def free_words_after_run(machine) -> int:
     # a binary program (LOAD BIN) is left out: what it takes is not settled (a 6-word
     # one took 2 words beside a program, 5 after SCRATCH, tests/tape/binary)
     return (EMPTY_FREE_WORDS - stored_program_words(lines) - function_key_words(machine)
-            - stored_variable_words(len(machine.scalars), arrays, strings) - named_function_words(machine))
+            - stored_variable_words(scalar_count(machine), arrays, strings) - named_function_words(machine))
+
+
+def scalar_count(machine) -> int:
+    """The simple variables that hold room: those with a value, and those an assignment
+    made room for before its value failed (``memory/mem_fatal``: ``X=SQR(-1)`` leaves X's
+    six words taken after the ERROR 52)."""
+    unset = getattr(machine, "unset_scalars", ())
+    return len(machine.scalars) + sum(1 for name in unset if name not in machine.scalars)
 
 
 def function_key_words(machine) -> int:
@@ -377,18 +385,23 @@ def stored_variable_words(simple: int, arrays: Sequence[int] = (), strings: Sequ
             + sum(STORED_STRING_HEADER_WORDS + math.ceil(n / 2) for n in strings))
 
 
-#: words a program stopped by STOP holds while it waits for CONT, beside its GOSUB and FOR
-#: stacks (firmware probe ``memory/stack_at_stop``: 14 fewer free words at a STOP than
-#: after an error, one fewer for each GOSUB level)
+#: words a program that can be continued holds while it waits for CONT, beside its GOSUB
+#: and FOR stacks: at a STOP and at the halt of a recoverable error (100-107), not after
+#: END or a fatal error (firmware probes ``memory/stack_at_stop``: 14 fewer free words at a
+#: STOP than after an error, one fewer for each GOSUB level; ``memory/mem_err_halt``: the
+#: same 14 at an ERROR 100 halt; ``mem_repeat``, ``mem_long``, ``mem_keyboard``: the same at
+#: every STOP, whatever the program's length, and keyboard lines typed at the halt leave them)
 HALTED_RUN_WORDS = 14
+#: the halts CONT goes on from
+CONTINUABLE_HALTS = ("stop", "recoverable")
 
 
 def free_words_listed(machine) -> int:
     """The free words LIST shows: after the run (``free_words_after_run``), less what a
-    program stopped at a STOP still holds."""
+    program halted where CONT can go on still holds."""
     free = free_words_after_run(machine)
     halt = getattr(machine, "halt", None)
-    if halt is not None and halt.kind == "stop" and getattr(machine, "lines", None):
+    if halt is not None and halt.kind in CONTINUABLE_HALTS and getattr(machine, "lines", None):
         free -= (HALTED_RUN_WORDS + GOSUB_ENTRY_WORDS * len(machine.gosub_stack)
                  + FOR_FRAME_WORDS * len(machine.for_stack))
     return free

@@ -80,6 +80,8 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         self.arith = Arithmetic()
         self.number_format = NumberFormat("STANDARD")
         self.scalars: dict[str, Decimal] = {}
+        #: simple variables an assignment made room for before its value failed (no value yet)
+        self.unset_scalars: set[str] = set()
         self.arrays: dict[str, NumArray] = {}
         self.strings: dict[str, StrVar] = {}
         self.gosub_stack: list[int] = []
@@ -130,6 +132,7 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         self.data = [(i, item) for i, line in enumerate(self.lines)
                      if isinstance(line.statement, ast.Data) for item in line.statement.items]
         self.scalars.clear()
+        self.unset_scalars.clear()
         self.arrays.clear()
         self.strings.clear()
         for line in self.lines:

@@ -33,6 +33,7 @@ class MachineState(Protocol):
     number_format: NumberFormat
     print_layout: PrintLayout
     scalars: dict[str, Decimal]
+    unset_scalars: set[str]                     # made room for, no value yet
     arrays: dict[str, NumArray]
     strings: dict[str, StrVar]
     gosub_stack: list[int]

@@ -138,8 +138,9 @@ def _sort(compiler: Compiler, index: int, st: syntax.Sort) -> Op:
 def _serror(compiler: Compiler, index: int, st: syntax.ErrorTrap) -> Op:
     """SERROR X,n arms the error trap: from then on an error (a recoverable one too) sets
     X to the error's number and the program goes on at line n, the display showing the
-    error's message; the trap stays armed, the GOSUB and FOR stacks are emptied.  With no
-    line n the run ends there."""
+    error's message; the trap stays armed, the GOSUB and FOR stacks are emptied and the
+    DATA pointer goes back to the first DATA item, as RESTORE sets it (``scanning/val_scan``:
+    a READ after the jump reads the first item again).  With no line n the run ends there."""
     setter = compiler.assigner(st.target)
     position = compiler.position.get(st.line)
     m = compiler.m
@@ -149,6 +150,7 @@ def _serror(compiler: Compiler, index: int, st: syntax.ErrorTrap) -> Op:
             m.print_layout.terminate()      # the line being printed ends (ap2_serror2)
         m.gosub_stack.clear()               # a RETURN after the jump is ERROR 47 (ap2_serror4)
         m.for_stack.clear()
+        m.data_pointer = 0
         setter(Decimal(err.code))
         return position
 
