@@ -162,8 +162,9 @@ def _serror(compiler: Compiler, index: int, st: syntax.ErrorTrap) -> Op:
 # -- STRING, RELOCATE ----------------------------------------------------------------------
 def _string(compiler: Compiler, index: int, st: syntax.StringStatement) -> Op:
     """STRING v,A$,k: the numbers are evaluated, a negative one is ERROR 4 (ap2_str11);
-    then ERROR 72, as in every other firmware run of it (v and k 0 to 65, A$ set or not,
-    dimensioned or not, a substring: ap2_str*)."""
+    then ERROR 72, as in every other firmware run of it (v and k 0 to 32767 and 1E5,
+    fractions, A$ set, empty, full or not dimensioned, a substring, after MAW or SFLAG, from
+    the keyboard too: ap2_str*, ap2_str_forms).  No form that succeeds is known."""
     value, count = compiler.x.number(st.value), compiler.x.number(st.count)
 
     def string() -> None:

@@ -17,7 +17,7 @@ from ..machine.errors import BasicError
 from ..machine.expressions import (ROM_CONDITIONS, ROM_EXPRESSIONS, ROM_TEXTS, ExpressionCompiler,
                                    Num, Text)
 from ..machine.storage import subscript
-from ..numbers import ZERO, leading_constant
+from ..numbers import ZERO, scan_number
 
 #: the string relations: the machine compares character codes, left to right
 RELATIONS: dict[str, Callable[[str, str], bool]] = {
@@ -26,15 +26,18 @@ RELATIONS: dict[str, Callable[[str, str], bool]] = {
 }
 
 
+#: VAL of a string that does not begin with a number (``E5``, ``PI``, blanks, the empty one)
+NO_NUMBER = 76
+
+
 def leading_number(text: str) -> Decimal:
-    """VAL: the number at the start of a string ('542X' -> 542); ERROR 6 if there is none,
-    ERROR 11 if its exponent is out of range."""
-    try:
-        return leading_constant(text)
-    except OverflowError:
-        raise BasicError(11) from None
-    except ValueError:
-        raise BasicError(6) from None
+    """VAL: the number at the start of a string, read as an INPUT answer is
+    (``numbers.scan_number``: '542X' -> 542, ERROR 11, 12 or 13 for a malformed number);
+    ERROR 76 if the string does not begin with one (firmware probe ``scanning/val_scan``)."""
+    value = scan_number(text)
+    if value is None:
+        raise BasicError(NO_NUMBER)
+    return value
 
 
 def position(hay: str, pattern: str) -> Decimal:
