@@ -218,8 +218,8 @@ def test_input_reads_the_number_at_the_start_of_the_answer(answer: str, printed:
 
 def test_val_reads_the_leading_number_only() -> None:
     program = '10 DIM A$[10]\n20 A$="542X"\n30 PRINT VAL(A$)\n40 A$="INF"\n50 PRINT VAL(A$)\n60 END\n'
-    result = hp9830.run(program)
-    assert result.printer.startswith(" 542\n") and result.error == "ERROR 6 IN LINE 50"
+    result = hp9830.run(program)       # a string without a number: ERROR 76 (firmware/scanning)
+    assert result.printer.startswith(" 542\n") and result.error == "ERROR 76 IN LINE 50"
 
 
 def test_axis_with_a_tic_below_the_12_digit_step_ends() -> None:
