@@ -106,7 +106,7 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         self.rom_state: dict[str, object] = {}
         #: an armed error trap (SERROR): error -> the position the program goes on at
         #: (None: no such line); RUN disarms it
-        self.error_trap: Callable[[BasicError], int | None] | None = None
+        self.error_trap: Callable[[BasicError, bool], int | None] | None = None
         self.final_error: BasicError | None = None
         self.lines: list[ast.Line] = []
         self.ops: list = []
@@ -261,7 +261,7 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
                 trap = self.error_trap
                 if trap is None or halt.error is None or halt.kind not in ("error", "recoverable"):
                     return halt
-                resume = trap(halt.error)   # an error trap (SERROR): the program goes on there
+                resume = trap(halt.error, halt.kind == "recoverable")   # SERROR: the program goes on there
                 if resume is None:          # ... unless that line is missing: the run ends
                     self.display.show("")
                     return Halt("end", 0, halt.line)

@@ -43,7 +43,7 @@ class MachineState(Protocol):
     lines: list[ast.Line]
     plotter: Any                                # the 9862A, once a plotter statement ran
     rom_state: dict[str, Any]                   # the plug-in ROMs' own state, by ROM
-    error_trap: Optional[Callable[[BasicError], Optional[int]]]   # SERROR's: where to go on
+    error_trap: Optional[Callable[[BasicError, bool], Optional[int]]]   # SERROR's: where to go on
     display: Any
     keyboard: Any
 

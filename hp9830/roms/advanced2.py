@@ -137,20 +137,23 @@ def _sort(compiler: Compiler, index: int, st: syntax.Sort) -> Op:
 # -- SERROR -----------------------------------------------------------------------------------
 def _serror(compiler: Compiler, index: int, st: syntax.ErrorTrap) -> Op:
     """SERROR X,n arms the error trap: from then on an error (a recoverable one too) sets
-    X to the error's number and the program goes on at line n, the display showing the
-    error's message; the trap stays armed, the GOSUB and FOR stacks are emptied and the
-    DATA pointer goes back to the first DATA item, as RESTORE sets it (``scanning/val_scan``:
-    a READ after the jump reads the first item again).  With no line n the run ends there."""
+    X to its number and the program goes on at line n, the display showing the error's
+    message; the trap stays armed.  A fatal error's jump empties the GOSUB and FOR stacks
+    and sets the DATA pointer back to the first item, as RESTORE does (a RETURN after it is
+    ERROR 47, ap2_serror4; a READ reads the first item again, scanning/val_scan); a
+    recoverable error's keeps them (ap2_serror_recoverable_*: the RETURN, the NEXT and
+    the next READ go on).  With no line n the run ends there."""
     setter = compiler.assigner(st.target)
     position = compiler.position.get(st.line)
     m = compiler.m
 
-    def trap(err: BasicError) -> int | None:
+    def trap(err: BasicError, recoverable: bool) -> int | None:
         if m.print_layout.pending:
             m.print_layout.terminate()      # the line being printed ends (ap2_serror2)
-        m.gosub_stack.clear()               # a RETURN after the jump is ERROR 47 (ap2_serror4)
-        m.for_stack.clear()
-        m.data_pointer = 0
+        if not recoverable:
+            m.gosub_stack.clear()
+            m.for_stack.clear()
+            m.data_pointer = 0
         setter(Decimal(err.code))
         return position
 
