@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from oracle_corpus import (FIRMWARE_THESIS, display_mismatch, firmware_moves, firmware_sources,
-                           plot_mismatch)
+from oracle_corpus import (FIRMWARE_THESIS, display_mismatch, firmware_moves, firmware_runs,
+                           firmware_sources, plot_mismatch)
 
 ROOT = Path(__file__).resolve().parent.parent
 PROGRAMS = ROOT / "programs"
@@ -146,3 +146,28 @@ def test_other_feedback_modes_firmware(tmp_path, run):
     out = run_program("FDBK", run, tmp_path)
     assert "THE EIGENVALUES ARE" in out["printer.txt"]
     check_firmware(run, out)
+
+
+#: the firmware runs the tests above do not cover: sessions that RUN the program again,
+#: answer oddly or CONT after an error
+SESSIONS = [run for run in firmware_runs("FDBK") if run not in (
+    "FDBK_fig7_8", "FDBK_linear_u_0.02", "FDBK_linear_q_-0.1", "FDBK_kovers_u_0.01",
+    "FDBK_ks_q_0.1", "FDBK_kovers_q_0.1")]
+
+
+@pytest.mark.parametrize("run", SESSIONS)
+def test_sessions_firmware(tmp_path, run):
+    check_firmware(run, run_program("FDBK", run, tmp_path, check=False))
+
+
+def test_sessions_cover_the_new_answer_files():
+    assert {"FDBK_answer_forms", "FDBK_errors_cont", "FDBK_linear_w_sweep",
+            "FDBK_theta_ks_kovers"} <= set(SESSIONS)
+
+
+def test_a_new_run_prints_in_standard_again(tmp_path):
+    """The first run ends in FIXED 4 (line 2000); RUN, and CONT after a fatal error,
+    start the next in STANDARD: the gain prints as 0.01 and 0, not 0.0100 and 0.0000."""
+    printer = run_program("FDBK", "FDBK_errors_cont", tmp_path)["printer.txt"]
+    gains = [ln for ln in printer.splitlines() if ln.startswith("GAIN =")]
+    assert gains == ["GAIN =  0.1", "GAIN = -1.00000E-04", "GAIN =  0.01", "GAIN =  0"]

@@ -14,7 +14,7 @@ from ..language.parser import parse_statement
 from ..language.rom_builders import parse_command
 from .compiler import ROM_STATEMENTS, Compiler
 from .errors import BasicError, DeviceHang, RunLimit
-from .formatting import format_number
+from .formatting import STANDARD, format_number
 from ..numbers import RND_SEED
 from .state import Halt
 from ..devices.keyboard import FUNCTION_KEYS
@@ -117,15 +117,20 @@ class OperatorPanel:
 
     def restart_position(self) -> int:
         """CONT after END, a program end or a fatal error starts again at the first line
-        (of the program as it stands: one typed since the last RUN is compiled first)."""
+        (of the program as it stands: one typed since the last RUN is compiled first),
+        in STANDARD output as after RUN."""
         if self.lines != self.program.ordered():
             self.load()
         self.reset_run_state()
+        self.number_format = STANDARD
         return 0
 
     def restart(self) -> int:
-        """RUN: the program is compiled again, variables are cleared, RND starts over."""
+        """RUN: the program is compiled again, variables are cleared, RND starts over, and
+        numbers are output in STANDARD again (a FIXED 4 of the last run is gone: firmware
+        runs FDBK_answer_forms, FDBK_errors_cont)."""
         self.arith.rnd_state = RND_SEED
+        self.number_format = STANDARD
         try:
             self.load()
         except BasicError as err:           # RUN's pass over the program found an error
