@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from oracle_corpus import firmware_runs
-from test_thesis_fdbk import check_firmware
+from test_thesis_fdbk import check_firmware, run_program
 from test_thesis_graph import SNAPSHOTS, check_snapshot, result_outputs, run_answers
 
 FULL_SCALE = 9999
@@ -143,3 +143,28 @@ def test_whole_output_equals_snapshot(results, answers):
 def test_snapshots_only_where_the_firmware_has_not_run():
     kept = {p.name for p in SNAPSHOTS.iterdir() if p.is_dir() and p.name.startswith("BODE")}
     assert kept == set(RUNS) - set(FIRMWARE_RUNS)
+
+
+#: firmware runs of other answer files: sessions that end early (wrong answers, errors)
+SESSIONS = [run for run in firmware_runs("BODE") if run not in RUNS]
+
+
+@pytest.mark.parametrize("run", SESSIONS)
+def test_sessions_firmware(tmp_path, run):
+    check_firmware(run, run_program("BODE", run, tmp_path, check=False))
+
+
+def test_omega_minimum_zero_is_recoverable(tmp_path):
+    """BODE_wrong_answers: omega minimum 0 makes SCALE's x range LGT(0)-0.5 .. LGT(0)+5.5
+    empty: ERROR 102 (LGT), 103 (9999/0), 100 (min times the factor), and CONT goes on
+    to line 1660, whose PLOT at LGT(0) lands at x = 0 (ERROR 102, 100); a negative
+    omega is ERROR 51; feedback mode 4 takes the linear path."""
+    out = run_program("BODE", "BODE_wrong_answers", tmp_path, check=False)
+    display = out["display.txt"].splitlines()
+    at = display.index("ERROR 102 IN LINE 1650")
+    assert display[at:at + 6] == ["ERROR 102 IN LINE 1650", "ERROR 103 IN LINE 1650",
+                                  "ERROR 100 IN LINE 1650", "CONT",
+                                  "CHECK ALIGNMENT OF PLOTTER", "ERROR 102 IN LINE 1670"]
+    assert "ERROR 51 IN LINE 1650" in display
+    assert "FEEDBACK IS LINEAR" in out["printer.txt"]
+    assert "BODE_wrong_answers" in SESSIONS

@@ -32,7 +32,8 @@ from hp9830 import runner
 ROOT = Path(__file__).resolve().parents[1]
 SNAPSHOTS = ROOT / "tests" / "snapshots"
 ANSWERS = ROOT / "programs" / "answers"
-RUNS = sorted(p.stem for p in ANSWERS.glob("GRAPH_*.txt"))
+#: the answer files of the thesis's figures (the others are sessions: wrong answers, errors)
+RUNS = sorted(p.stem for p in ANSWERS.glob("GRAPH_fig*.txt"))
 #: the runs the genuine firmware made (tests/firmware/thesis/); the others have snapshots
 FIRMWARE_RUNS = [run for run in firmware_runs("GRAPH") if run in RUNS]
 FULL_SCALE = 9999
@@ -225,3 +226,26 @@ def test_whole_output_equals_snapshot(results, answers):
 def test_snapshots_only_where_the_firmware_has_not_run():
     kept = {p.name for p in SNAPSHOTS.iterdir() if p.is_dir() and p.name.startswith("GRAPH")}
     assert kept == set(RUNS) - set(FIRMWARE_RUNS)
+
+
+#: firmware runs of the other answer files (sessions with wrong answers and errors)
+SESSIONS = [run for run in firmware_runs("GRAPH") if run not in RUNS]
+
+
+@pytest.mark.parametrize("answers", SESSIONS)
+def test_sessions_equal_the_firmwares(answers):
+    check_firmware(answers, result_outputs(run_answers("GRAPH", answers)))
+
+
+def test_wrong_answers_session():
+    """GRAPH_wrong_answers: 11 real roots overrun P[10] when the eleventh answer is stored
+    (ERROR 42, shown without the line); -1 real roots make the complex loop start at
+    Q[0] (ERROR 42 again); G9 = 0 gives SCALE an empty y range, ERROR 103, CONT goes on
+    with XAXIS at y = 0 and YAXIS's tic of 0 stops with ERROR 82 after two tics."""
+    result = run_answers("GRAPH", "GRAPH_wrong_answers")
+    errors = [s for s in result.display if s.startswith("ERROR")]
+    assert errors == ["ERROR 42", "ERROR 42", "ERROR 103 IN LINE 460", "ERROR 82 IN LINE 480"]
+    yaxis = result.plotter.moves[-9:]
+    assert [m[:2] for m in yaxis] == [[2470, 0], [2470, 0], [2518, 0], [2422, 0], [2470, 0],
+                                      [2470, 0], [2518, 0], [2422, 0], [2470, 0]]
+    assert "GRAPH_wrong_answers" in SESSIONS

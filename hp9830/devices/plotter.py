@@ -59,8 +59,9 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
   within start..end, a move to the end, raise.  A negative tic therefore gives
   only the tic at the start (``plot_axes_negtic``).  Crossing, start or a given
   end off the paper (as for PLOT), or |tic| under 1/9999 of the scale range:
-  ERROR 82 [card] (for the tic, after the first tic is drawn, as the reference
-  saw; for the others before anything is drawn, ``plot_axis_end_off``).  The
+  ERROR 82 [card] (for the tic, after a tic at the start and one at start + tic,
+  ``plot_tic_small``, also for a tic of 0; for the others before anything is drawn,
+  ``plot_axis_end_off``).  The
   default end (xmax or ymax plus the OFFSET) is limited to the paper.
 * Characters: see ``lettering`` (space and line vectors in whole units, strokes
   in tenths of them, each relative move rounded on its own).  The size from
@@ -79,19 +80,29 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
   (``plot_scale_offset``: after OFFSET 20,20, XAXIS 0,10 runs from 2000 to 9999).
 * IPLOT is relative to the last PLOT/IPLOT target, even one off the paper, not
   to where a LABEL or CPLOT left the pen (``plot_iplot_edges``).
-* Not established (a choice made here): SCALE with min = max is ERROR 103 (the
-  ROM's 9999/0).
+* SCALE works out, per axis, the factor 9999/(max - min) and the product min·factor;
+  a plotted value u goes to u·factor - min·factor.  These are the calculator's
+  operations with its recoverable errors (firmware thesis runs ``BODE_wrong_answers``,
+  ``GRAPH_wrong_answers``, probe ``plot_scale_equal``): min = max is ERROR 103 with the
+  factor 9.99999999999E99, a product beyond the range ERROR 100 with +-9.99999999999E99
+  (SCALE 5,5 or SCALE LGT(0),LGT(0) also give it for min·factor), and the statement goes
+  on with those values, so CONT continues after it; a PLOT whose u·factor overflows the
+  same way as min·factor lands at 0 (SCALE 1,1,0,100 then PLOT 2,20: x = 0).
+  Not modelled: after a point off the paper by +-9.99999999999E99 (PLOT 0,30 after
+  SCALE 1,1,0,100) the firmware leaves the pen down at the edge, where a point just
+  off the paper is marked and the pen raised.
 """
 from __future__ import annotations
 
 import json
 from decimal import ROUND_HALF_UP, Decimal
 from pathlib import Path
-from typing import Any, Union
+from typing import Any, Callable, Union
 
 from hp9830.devices.lettering import CharacterCell, char_code, glyph_moves, round_unit
 from hp9830.machine.errors import BasicError
 from hp9830.numbers import TRUNCATE
+from hp9830.numbers.value import HUGE
 from hp9830.outfiles import write_atomic
 
 Number = Union[Decimal, int, float]
@@ -116,29 +127,53 @@ def _dec(v: Any) -> Decimal:
     return TRUNCATE.create_decimal(str(v))
 
 
-class AxisScale:
-    """One axis of SCALE: user units -> plotter units."""
+Recover = Callable[[int, Decimal], Decimal]
 
-    def __init__(self, lo: Decimal, hi: Decimal) -> None:
-        if lo == hi:
-            raise BasicError(103)
+
+def _fatal(code: int, value: Decimal) -> Decimal:
+    """Without a machine to note it, a recoverable error stops the statement."""
+    raise BasicError(code)
+
+
+class AxisScale:
+    """One axis of SCALE: user units -> plotter units (``recover`` notes a recoverable
+    error of the statement and gives the value it goes on with)."""
+
+    def __init__(self, lo: Decimal, hi: Decimal, recover: Recover = _fatal) -> None:
         self.lo, self.hi = lo, hi
-        self.factor = TRUNCATE.divide(Decimal(FULL_SCALE), TRUNCATE.subtract(hi, lo))
+        self.recover = recover
+        span = TRUNCATE.subtract(hi, lo)
+        self.factor = (TRUNCATE.divide(Decimal(FULL_SCALE), span) if span
+                       else recover(103, HUGE))
+        self.base = self._product(lo, self.factor)
+
+    def _product(self, a: Decimal, b: Decimal) -> Decimal:
+        v = TRUNCATE.multiply(a, b)
+        return self._in_range(v)
+
+    def _in_range(self, v: Decimal) -> Decimal:
+        if v and v.adjusted() > 99:
+            return self.recover(100, HUGE.copy_sign(v))
+        return v
 
     def exact(self, u: Decimal) -> Decimal:
         """Plotter units for user value ``u`` before rounding."""
-        return TRUNCATE.multiply(TRUNCATE.subtract(u, self.lo), self.factor)
+        return self._in_range(TRUNCATE.subtract(self._product(u, self.factor), self.base))
 
     def units(self, u: Decimal) -> int:
         """Plotter unit for user value ``u`` (not clipped)."""
-        v = TRUNCATE.multiply(TRUNCATE.subtract(u, self.lo), self.factor)
-        if abs(v) > 10 ** 9:
-            return 10 ** 9 if v > 0 else -(10 ** 9)
-        return int(v.to_integral_value(rounding=ROUND_HALF_UP))
+        return rounded_units(self.exact(u))
 
     def user(self, p: int) -> Decimal:
         """User value at plotter unit ``p``."""
         return TRUNCATE.add(self.lo, TRUNCATE.divide(Decimal(p), self.factor))
+
+
+def rounded_units(v: Decimal) -> int:
+    """Whole plotter units of an exact position (far off the paper: a billion)."""
+    if abs(v) > 10 ** 9:
+        return 10 ** 9 if v > 0 else -(10 ** 9)
+    return int(v.to_integral_value(rounding=ROUND_HALF_UP))
 
 
 def _edge(axis: AxisScale, u: Decimal) -> tuple[int, bool]:
@@ -153,7 +188,7 @@ def _edge(axis: AxisScale, u: Decimal) -> tuple[int, bool]:
         return 0, True
     if v >= 10000:
         return FULL_SCALE, True
-    return min(axis.units(u), FULL_SCALE), False
+    return min(rounded_units(v), FULL_SCALE), False
 
 
 def _clip(p: int) -> tuple[int, bool]:
@@ -167,7 +202,8 @@ def _clip(p: int) -> tuple[int, bool]:
 class Plotter9862A:
     """The 9862A plotter with the 11271B ROM's statements (see module docstring)."""
 
-    def __init__(self) -> None:
+    def __init__(self, recover: Recover = _fatal) -> None:
+        self.recover = recover
         self.sheets: list[list[list[int]]] = [[]]
         self.x = 0
         self.y = 0
@@ -220,8 +256,8 @@ class Plotter9862A:
     # ----- SCALE, OFFSET, PEN ----------------------------------------
     def scale(self, xmin: Number, xmax: Number, ymin: Number, ymax: Number) -> None:
         """SCALE: user range onto 0..9999; the user position follows the pen."""
-        sx = AxisScale(_dec(xmin), _dec(xmax))
-        sy = AxisScale(_dec(ymin), _dec(ymax))
+        sx = AxisScale(_dec(xmin), _dec(xmax), self.recover)
+        sy = AxisScale(_dec(ymin), _dec(ymax), self.recover)
         self.sx, self.sy = sx, sy
         self.ox = self.oy = Decimal(0)
         self.ux, self.uy = sx.user(self.x), sy.user(self.y)
@@ -309,6 +345,10 @@ class Plotter9862A:
         if tic is not None:
             t = _dec(tic)
             if abs(TRUNCATE.multiply(t, along.factor)) < 1:
+                # the ROM finds the tics too close only at the second one: a tic at the
+                # start, a move to start + tic, a tic there (probe plot_tic_small)
+                tic_mark()
+                self._move_to(*point(TRUNCATE.add(a0, t)))
                 tic_mark()
                 raise BasicError(82)
             sign = 1 if a1 >= a0 else -1

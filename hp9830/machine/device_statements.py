@@ -170,6 +170,7 @@ class DeviceStatements:
                 self.close_disp_line()
 
     def input(self, targets) -> None:
+        """INPUT: the prompt, then the keyboard's answers stored one target after another."""
         remaining = list(targets)
         self.end_open_print_line(keep_shown=True)
         self.display.show(self.close_disp_line() + "?")
@@ -193,7 +194,7 @@ class DeviceStatements:
                 is_text, setter = remaining[0]
                 piece = pieces.pop(0)
                 if is_text:
-                    setter(self.keyboard.typed(piece.strip('"')))
+                    store_answer(setter, self.keyboard.typed(piece.strip('"')))
                 else:
                     try:
                         value = answer_number(piece)
@@ -203,8 +204,20 @@ class DeviceStatements:
                         break
                     if value is None:       # not a number: asked for again
                         break
-                    setter(value)
+                    store_answer(setter, value)
                 remaining.pop(0)
             if remaining:
                 self.display.show(prompt)
         self.display.show("")       # EXECUTE takes the answer off the display
+
+
+def store_answer(setter, value) -> None:
+    """Store one INPUT answer.  An error in doing so (a subscript beyond its bounds) halts
+    the program as any error does, but the display shows it as the keyboard's, without
+    the line (firmware probe ``input/input_subscript``: ``INPUT A[I]`` with I past the DIM
+    shows ``ERROR 42``, and CONT starts the program again)."""
+    try:
+        setter(value)
+    except BasicError as err:
+        err.in_answer = True
+        raise

@@ -122,15 +122,22 @@ class OperatorPanel:
         if self.lines != self.program.ordered():
             self.load()
         self.reset_run_state()
-        self.number_format = STANDARD
+        self.output_modes_at_start()
         return 0
 
-    def restart(self) -> int:
-        """RUN: the program is compiled again, variables are cleared, RND starts over, and
-        numbers are output in STANDARD again (a FIXED 4 of the last run is gone: firmware
-        runs FDBK_answer_forms, FDBK_errors_cont)."""
-        self.arith.rnd_state = RND_SEED
+    def output_modes_at_start(self) -> None:
+        """A program started at its first line (RUN, or CONT starting it again) prints in
+        STANDARD and reckons angles in RAD, whatever FIXED/FLOAT or DEG/GRAD the last run
+        left (firmware: FDBK_answer_forms, FDBK_errors_cont, probe end_format; the keyboard
+        keeps them after END or STOP)."""
         self.number_format = STANDARD
+        self.arith.angle = "RAD"
+
+    def restart(self) -> int:
+        """RUN: the program is compiled again, variables are cleared, RND starts over, the
+        output modes are those of a start (STANDARD, RAD)."""
+        self.arith.rnd_state = RND_SEED
+        self.output_modes_at_start()
         try:
             self.load()
         except BasicError as err:           # RUN's pass over the program found an error

@@ -13,10 +13,12 @@ class BasicError(Exception):
         self.line = line
         #: for a recoverable error inside PRINT: where its echo on the display starts
         self.tail_from: int | None = None
+        #: raised while the keyboard's answer to an INPUT is stored: shown without the line
+        self.in_answer = False
 
     def message(self) -> str:
         """The display text: ``ERROR nn IN LINE mmm`` (or ``ERROR nn`` from the keyboard)."""
-        if self.line is None:
+        if self.line is None or self.in_answer:
             return f"ERROR {self.code}"
         return f"ERROR {self.code} IN LINE {self.line}"
 

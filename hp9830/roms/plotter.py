@@ -25,7 +25,7 @@ from ..machine.formatting import PrintLayout
 def require_plotter(machine) -> Plotter9862A:
     """The machine's plotter, switched on at its first use."""
     if machine.plotter is None:
-        machine.plotter = Plotter9862A()
+        machine.plotter = Plotter9862A(machine.arith.recover)
     return machine.plotter
 
 
