@@ -162,7 +162,7 @@ def test_sessions_firmware(tmp_path, run):
 
 def test_sessions_cover_the_new_answer_files():
     assert {"FDBK_answer_forms", "FDBK_errors_cont", "FDBK_linear_w_sweep",
-            "FDBK_theta_ks_kovers"} <= set(SESSIONS)
+            "FDBK_theta_ks_kovers", "FDBK_more_gains"} <= set(SESSIONS)
 
 
 def test_a_new_run_prints_in_standard_again(tmp_path):
