@@ -222,9 +222,11 @@ def test_val_reads_the_leading_number_only() -> None:
     assert result.printer.startswith(" 542\n") and result.error == "ERROR 76 IN LINE 50"
 
 
-def test_axis_with_a_tic_below_the_12_digit_step_ends() -> None:
+def test_axis_with_a_tic_below_the_12_digit_step_is_error_82() -> None:
+    # the position does not move: the third tic repeats the second (the firmware's
+    # plotter_firmware/rom_rules/tic_step)
     result = hp9830.run("10 SCALE 1E15,1.000000001E15,0,1\n20 XAXIS 0.5,500\n30 END\n", max_steps=100)
-    assert result.exit_code == 0
+    assert result.error == "ERROR 82 IN LINE 20"
 
 
 def test_power_overflow_in_range() -> None:

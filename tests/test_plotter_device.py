@@ -66,10 +66,14 @@ def test_tic_below_one_unit_is_error_82_after_the_first_tic():
     assert p.moves[:3] == [[0, 0, 0], [0, 0, 1], [0, 48, 1]]
 
 
-def test_zero_size_scale_is_an_error_and_leaves_no_scale():
+def test_zero_size_scale_is_a_recoverable_error_and_stays_in_force():
+    # SCALE 5,5,0,1: 9999/0 is ERROR 103 (the largest number), its base -5 times that is
+    # ERROR 100; a PLOT on it overflows, and the base takes it back to 0 (run_sections)
     p = Plotter9862A()
-    assert code_of(lambda: p.scale(1, 1, 0, 10)) == 103
-    assert code_of(lambda: p.plot(1, 1)) == 80
+    p.scale(5, 5, 0, 1)
+    assert [e.code for e in p.arith.superseded] == [103] and p.arith.pending.code == 100
+    p.plot(3, Decimal("0.5"), 0)
+    assert p.moves == [[0, 5000, 0]]
 
 
 def test_scale_rounds_after_a_truncated_12_digit_factor():
@@ -95,7 +99,9 @@ def test_pen_down_move_to_a_clipped_point_is_not_drawn():
     p.plot(5, 5)
     p.plot(1e9, -1e9)
     assert p.moves == [[5000, 5000, 0], [5000, 5000, 1], [5000, 5000, 0],
-                       [9999, 0, 0], [9999, 0, 1], [9999, 0, 0]]
+                       [9999, 0, 0], [9999, 0, 1]]
+    p.pen()                             # the dot's pen goes up at the next pen statement
+    assert p.moves[-1] == [9999, 0, 0]
 
 
 def test_reversed_scale_runs_the_other_way():

@@ -45,10 +45,7 @@ def test_every_probe_has_firmware_outputs():
 
 #: probes whose pen moves the plotter model does not reproduce yet (what it gets wrong);
 #: their printer text and whole display log are still checked
-PEN_NOT_MODELLED = {
-    "plot_scale_equal": "after a point off the paper by 9.99999999999E99 the firmware "
-                        "leaves the pen down at the edge (PLOT 3,60 of line 110)",
-}
+PEN_NOT_MODELLED: dict[str, str] = {}
 
 
 @pytest.mark.parametrize("name", PROBES)

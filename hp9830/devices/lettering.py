@@ -6,8 +6,11 @@ Everything here was read from the pen moves of the genuine firmware (see
 * LABEL (f, h, aspect, angle, distortion) sets up two vectors in whole plotter
   units, each component rounded on its own (half away from zero):
 
-  - the line ``L`` = (−l·sin θ·d, l·cos θ), l = h % of 9999 / 0.6;
-  - the character space ``S`` = (s·cos θ·d, s·sin θ), s = l / aspect;
+  - the line ``L`` = (−l·sin θ·d, l·cos θ), l = h % of 10000 / 0.6 (not of the
+    9999 units of the paper: 12.34 % gives a line of 2057, 18.4 % one of 3067,
+    ``plot_sizes``, ``rom_rules/label_angles_sizes``);
+  - the character space ``S`` = (s·cos θ·d, s·sin θ), s = l / aspect, from l
+    before it is rounded;
 
   the distortion d stretches the paper's x axis after the rotation
   (``plot_distortion``: at 30° with d = 0.5 the "A" leans half as far).
@@ -25,18 +28,23 @@ Everything here was read from the pen moves of the genuine firmware (see
 """
 from __future__ import annotations
 
-import math
 import re
 from dataclasses import dataclass
-from decimal import ROUND_HALF_UP, Decimal, localcontext
+from decimal import ROUND_HALF_UP, Decimal
 from functools import lru_cache
 from pathlib import Path
+
+from hp9830.numbers import TRUNCATE
+from hp9830.numbers.trigonometry import cosine, sine
 
 FONT_PATH = Path(__file__).with_name("font.txt")
 
 #: characters the interpreter may hand over in Unicode form -> ROM code
 UNICODE_CODES = {"↑": 94, "├": 95, "⊢": 95}
 
+
+#: the line per percent of height: 10000/60 in 12 digits, truncated as the ROM's quotient
+UNITS_PER_PERCENT = TRUNCATE.divide(Decimal(10000), Decimal(60))
 
 _COMMAND = re.compile(r"^(?:[MD]\d\d|P)$")
 
@@ -54,13 +62,9 @@ def tenth(q: int) -> int:
     return units if q >= 0 else -units
 
 
-def _trig(angle: float) -> tuple[Decimal, Decimal]:
-    """cos and sin of the angle (exact for the quarter turns)."""
-    quarter = angle / (math.pi / 2)
-    if abs(quarter - round(quarter)) < 1e-12:
-        return [(Decimal(1), Decimal(0)), (Decimal(0), Decimal(1)),
-                (Decimal(-1), Decimal(0)), (Decimal(0), Decimal(-1))][round(quarter) % 4]
-    return Decimal(repr(math.cos(angle))), Decimal(repr(math.sin(angle)))
+def _trig(angle: Decimal, unit: str) -> tuple[Decimal, Decimal]:
+    """cos and sin of the angle as the mainframe's COS and SIN give them."""
+    return cosine(angle, unit), sine(angle, unit)
 
 
 @dataclass(frozen=True)
@@ -71,17 +75,16 @@ class CharacterCell:
     line: tuple[int, int] = (0, 255)
 
     @classmethod
-    def from_label(cls, height_pct: Decimal, aspect: Decimal, angle: float,
-                   distortion: Decimal) -> "CharacterCell":
+    def from_label(cls, height_pct: Decimal, aspect: Decimal, angle: Decimal,
+                   distortion: Decimal, unit: str = "RAD") -> "CharacterCell":
         """The vectors a LABEL (f, height, aspect, angle, distortion) sets up."""
-        with localcontext() as ctx:
-            ctx.prec = 12
-            line = Decimal(height_pct) * 9999 / 100 / Decimal("0.6")
-            space = line / Decimal(aspect)
-            d = Decimal(distortion)
-        c, s = _trig(angle)
-        return cls(space=(round_unit(space * c * d), round_unit(space * s)),
-                   line=(round_unit(-line * s * d), round_unit(line * c)))
+        h, aspect, d = (TRUNCATE.plus(Decimal(v)) for v in (height_pct, aspect, distortion))
+        line = TRUNCATE.multiply(h, UNITS_PER_PERCENT)
+        space = TRUNCATE.divide(line, aspect)
+        c, s = _trig(TRUNCATE.plus(Decimal(angle)), unit)
+        mul = TRUNCATE.multiply
+        return cls(space=(round_unit(mul(mul(space, c), d)), round_unit(mul(space, s))),
+                   line=(round_unit(-mul(mul(line, s), d)), round_unit(mul(line, c))))
 
     def step(self, a: int, b: int) -> tuple[int, int]:
         """The move for a steps along the line and b up, in tenths of the vectors."""

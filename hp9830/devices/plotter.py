@@ -16,7 +16,7 @@ statement                          call
 ``PLOT x,y[,p]``                   ``plot(x, y, pen=None)``
 ``IPLOT dx,dy[,p]``                ``iplot(dx, dy, pen=None)``
 ``CPLOT cx,cy``                    ``cplot(cx, cy)``
-``LABEL (f,h,a,angle[,d]) list``   ``label_params(h, a, angle_rad, d)`` then,
+``LABEL (f,h,a,angle[,d]) list``   ``label_params(h, a, angle=, unit=, d)``,
                                    if there is a list, ``label(text, open_)``
 ``PEN``                            ``pen()``
 ``LETTER`` and its keys            ``letter_begin()``; ``letter_key(key)``
@@ -28,8 +28,8 @@ formats it, a FORMAT line as WRITE does); ``"\\n"`` inside it is a new line
 (FORMAT ``/``); ``open_=True`` for a list ending in ``;`` or ``,`` (no final
 CR LF; the next LABEL continues the line and its CR returns to where the line
 began).
-``label_params`` with ``height=None`` changes nothing; the interpreter converts
-the angle from the current DEG/RAD/GRAD mode to radians.  ``letter_key`` takes
+``label_params`` with ``height=None`` changes nothing; the interpreter passes
+the angle with the current DEG/RAD/GRAD mode.  ``letter_key`` takes
 one typed character or ``EXECUTE``, ``LEFT``, ``RIGHT``, ``UP``, ``DOWN``,
 ``SPACE``, ``STOP``.
 
@@ -38,31 +38,43 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
 * Plotting area 0..9999 plotter units on each axis, X to the right, Y up,
   origin lower left [reference 5.1, oracle README]; the sheet is about
   15 in × 10 in, so a unit is 0.0015 in across and 0.001 in up [reference 5.1].
-* ``SCALE`` maps user units linearly onto 0..9999: factor = 9999/(max-min) in
-  12-digit decimal (truncated, as the mainframe divides), unit = (u-min)·factor
-  rounded half up (``plot_axes_4args``: x=100 of -15..215 gives 4999 because
-  the factor is 43.4739130434;
-  ``plot_axes_basic``: x=1 of -1..11 gives 1667).
+* ``SCALE`` maps user units linearly onto 0..9999: factor = 9999/(max-min),
+  base = -min·factor, unit = u·factor + base rounded half up, with the
+  machine's arithmetic (``plot_axes_4args``: x=100 of -15..215 gives 4999 because
+  the factor is 43.4739130434; ``plot_axes_basic``: x=1 of -1..11 gives 1667).
+  Its recoverable errors are the machine's: SCALE 5,5,0,1 is ERROR 103 and 100
+  and stays in force (see ``AxisScale``).
 * Off the paper [``plot_clip``, ``plot_clip_edges``, ``plot_clip_round``,
   ``plot_iplot_edges`` in tests/plotter_firmware]: a PLOT/IPLOT target below 0
   or from 10000 up (before rounding) is moved to the edge with the pen up, and
-  the pen is lowered and raised there (a dot), whatever the pen parameter says;
-  the next PLOT starts with the pen up.  A target that only rounds up to 10000
-  is drawn to 9999.  IPLOT goes on from the target, not from the edge.
+  the pen is lowered there (a dot), whatever the pen parameter says; the next pen
+  statement (PLOT, IPLOT, an axis, LABEL, CPLOT, PEN, LETTER) raises it first, a
+  RUN in between does not (``rom_rules/after_errors``).  A target that only
+  rounds up to 10000 is drawn to 9999.  IPLOT goes on from the target, not from
+  the edge.
 * Pen control [card HP11271B_Instructions1, ``plot_pen_rules``]: no parameter =
   lower after the move if up; positive acts before the move, negative after;
   odd raises, even lowers, 0 leaves it.  A pen change is recorded as an entry
   at the current position with the new state; a change to the state the pen is
   already in is not recorded.
-* Axes [``plot_axes_*``]: raise, move to the start, lower, a tic of +48 and
-  -48 units across the axis and back at start + k·tic (12-digit decimal) while
-  within start..end, a move to the end, raise.  A negative tic therefore gives
-  only the tic at the start (``plot_axes_negtic``).  Crossing, start or a given
-  end off the paper (as for PLOT), or |tic| under 1/9999 of the scale range:
-  ERROR 82 [card] (for the tic, after a tic at the start and one at start + tic,
-  ``plot_tic_small``, also for a tic of 0; for the others before anything is drawn,
-  ``plot_axis_end_off``).  The
-  default end (xmax or ymax plus the OFFSET) is limited to the paper.
+* Axes [``plot_axes_*``, ``rom_rules/axis_*``, ``tic_spacing``]: raise; a
+  crossing, a given start or a given end off the paper (as for PLOT) is ERROR 82
+  [card] (``plot_axis_end_off``; the pen is up by then).  Move to the start (the
+  default start, min plus the OFFSET, is not checked: off the paper it is drawn
+  from the edge), lower, a tic of +48 and -48 units across the axis and back at
+  start + k·tic, a move to the end, raise.  The default end is max, not shifted
+  by the OFFSET: the paper's far edge (``rom_rules/run_sections_more``).  The ROM
+  steps as if every scale ran upward: a positive tic goes on while its plotter
+  unit p - end <= 0, a negative one while p - end >= 0, the difference in 16
+  bits.  So a negative tic on an upward scale, or a positive one from a start
+  above the end, gives only the tic at the start (``plot_axes_negtic``); on a
+  reversed scale a tic running away from the end goes on off the paper until the
+  difference leaves 16 bits (23 tics for XAXIS 50,10 of SCALE 100,0), or,
+  running off past 9999, until p itself leaves 16 bits: ERROR 81.  A tic off the
+  paper is drawn at the edge and the pen goes up after it, for the rest of the
+  axis.  A tic from the third on at the same unit as the one before is ERROR 82
+  (spacings of 0.5 to 0.9 units stop there, 0.99 does not; the second tic may
+  repeat the first), the pen left down.
 * Characters: see ``lettering`` (space and line vectors in whole units, strokes
   in tenths of them, each relative move rounded on its own).  The size from
   LABEL stays in force for LABEL, CPLOT and LETTER.  The carriage return goes
@@ -74,35 +86,25 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
   the rest at the paper edge.
 * ERROR 81 [card]: height or width (height/aspect·distortion) over 18.4 % of
   the area; an aspect of 0 counts as too wide; a CPLOT move too large for the
-  ROM's 16-bit arithmetic (see ``cplot``).
-* OFFSET also shifts the axes' crossing, start and end, the default start and
-  end (xmin..xmax) too; the end is then limited to the paper
+  ROM's 16-bit arithmetic (see ``cplot``).  LABEL with a size and CPLOT raise
+  the pen before they check.
+* OFFSET also shifts the axes' crossing, start and a given end
   (``plot_scale_offset``: after OFFSET 20,20, XAXIS 0,10 runs from 2000 to 9999).
 * IPLOT is relative to the last PLOT/IPLOT target, even one off the paper, not
   to where a LABEL or CPLOT left the pen (``plot_iplot_edges``).
-* SCALE works out, per axis, the factor 9999/(max - min) and the product min·factor;
-  a plotted value u goes to u·factor - min·factor.  These are the calculator's
-  operations with its recoverable errors (firmware thesis runs ``BODE_wrong_answers``,
-  ``GRAPH_wrong_answers``, probe ``plot_scale_equal``): min = max is ERROR 103 with the
-  factor 9.99999999999E99, a product beyond the range ERROR 100 with +-9.99999999999E99
-  (SCALE 5,5 or SCALE LGT(0),LGT(0) also give it for min·factor), and the statement goes
-  on with those values, so CONT continues after it; a PLOT whose u·factor overflows the
-  same way as min·factor lands at 0 (SCALE 1,1,0,100 then PLOT 2,20: x = 0).
-  Not modelled: after a point off the paper by +-9.99999999999E99 (PLOT 0,30 after
-  SCALE 1,1,0,100) the firmware leaves the pen down at the edge, where a point just
-  off the paper is marked and the pen raised.
+* RUN forgets the scale, the OFFSET, the character size and the carriage
+  return's count (``run_reset``); the pen stays where and as it is.
 """
 from __future__ import annotations
 
 import json
 from decimal import ROUND_HALF_UP, Decimal
 from pathlib import Path
-from typing import Any, Callable, Union
+from typing import Any, Union
 
 from hp9830.devices.lettering import CharacterCell, char_code, glyph_moves, round_unit
 from hp9830.machine.errors import BasicError
-from hp9830.numbers import TRUNCATE
-from hp9830.numbers.value import HUGE
+from hp9830.numbers import TRUNCATE, ArithmeticUnit
 from hp9830.outfiles import write_atomic
 
 Number = Union[Decimal, int, float]
@@ -110,6 +112,7 @@ Number = Union[Decimal, int, float]
 SELECT_CODE = 14
 FULL_SCALE = 9999
 TIC_UNITS = 48
+INT16_MAX = 32767
 SIZE_LIMIT_PCT = Decimal("18.4")
 SHEET_INCHES = (15.0, 10.0)
 
@@ -127,50 +130,32 @@ def _dec(v: Any) -> Decimal:
     return TRUNCATE.create_decimal(str(v))
 
 
-Recover = Callable[[int, Decimal], Decimal]
-
-
-def _fatal(code: int, value: Decimal) -> Decimal:
-    """Without a machine to note it, a recoverable error stops the statement."""
-    raise BasicError(code)
-
-
 class AxisScale:
-    """One axis of SCALE: user units -> plotter units (``recover`` notes a recoverable
-    error of the statement and gives the value it goes on with)."""
+    """One axis of SCALE: user units -> plotter units, p = u·factor + base.
 
-    def __init__(self, lo: Decimal, hi: Decimal, recover: Recover = _fatal) -> None:
-        self.lo, self.hi = lo, hi
-        self.recover = recover
-        span = TRUNCATE.subtract(hi, lo)
-        self.factor = (TRUNCATE.divide(Decimal(FULL_SCALE), span) if span
-                       else recover(103, HUGE))
-        self.base = self._product(lo, self.factor)
+    factor = 9999/(max - min) and base = -min·factor with the machine's arithmetic, its
+    recoverable errors included: SCALE 5,5,0,1 is ERROR 103 (9999/0 gives the largest
+    number) and ERROR 100 (the base overflows), and the scale stays in force; a PLOT
+    on it then overflows to the largest number, which the base takes back to 0
+    (``rom_rules/run_sections``).
+    """
 
-    def _product(self, a: Decimal, b: Decimal) -> Decimal:
-        v = TRUNCATE.multiply(a, b)
-        return self._in_range(v)
-
-    def _in_range(self, v: Decimal) -> Decimal:
-        if v and v.adjusted() > 99:
-            return self.recover(100, HUGE.copy_sign(v))
-        return v
+    def __init__(self, lo: Decimal, hi: Decimal, arith: ArithmeticUnit) -> None:
+        self.lo, self.hi, self.arith = lo, hi, arith
+        self.factor = arith.div(Decimal(FULL_SCALE), arith.sub(hi, lo))
+        self.base = -arith.mul(lo, self.factor)
 
     def exact(self, u: Decimal) -> Decimal:
         """Plotter units for user value ``u`` before rounding."""
-        return self._in_range(TRUNCATE.subtract(self._product(u, self.factor), self.base))
+        return self.arith.add(self.arith.mul(u, self.factor), self.base)
 
     def units(self, u: Decimal) -> int:
         """Plotter unit for user value ``u`` (not clipped)."""
-        return rounded_units(self.exact(u))
-
-    def user(self, p: int) -> Decimal:
-        """User value at plotter unit ``p``."""
-        return TRUNCATE.add(self.lo, TRUNCATE.divide(Decimal(p), self.factor))
+        return _rounded(self.exact(u))
 
 
-def rounded_units(v: Decimal) -> int:
-    """Whole plotter units of an exact position (far off the paper: a billion)."""
+def _rounded(v: Decimal) -> int:
+    """A plotter unit, rounded half up (beyond 10^9 held at 10^9)."""
     if abs(v) > 10 ** 9:
         return 10 ** 9 if v > 0 else -(10 ** 9)
     return int(v.to_integral_value(rounding=ROUND_HALF_UP))
@@ -188,7 +173,12 @@ def _edge(axis: AxisScale, u: Decimal) -> tuple[int, bool]:
         return 0, True
     if v >= 10000:
         return FULL_SCALE, True
-    return min(rounded_units(v), FULL_SCALE), False
+    return min(_rounded(v), FULL_SCALE), False
+
+
+def _int16(v: int) -> int:
+    """``v`` as the ROM's 16-bit two's complement arithmetic leaves it."""
+    return (v + 32768) % 65536 - 32768
 
 
 def _clip(p: int) -> tuple[int, bool]:
@@ -202,8 +192,11 @@ def _clip(p: int) -> tuple[int, bool]:
 class Plotter9862A:
     """The 9862A plotter with the 11271B ROM's statements (see module docstring)."""
 
-    def __init__(self, recover: Recover = _fatal) -> None:
-        self.recover = recover
+    def __init__(self, arith: ArithmeticUnit | None = None) -> None:
+        #: the machine's arithmetic (its recoverable errors halt the machine after the
+        #: statement); a plotter of its own has one of its own
+        self.arith = arith if arith is not None else ArithmeticUnit()
+        self.raise_pending = False  # the pen is down on a dot at the edge of the paper
         self.sheets: list[list[list[int]]] = [[]]
         self.x = 0
         self.y = 0
@@ -248,6 +241,13 @@ class Plotter9862A:
         """A relative move; the plotter stops at the paper's lower and left edges."""
         self._move_to(max(0, self.x + dx), max(0, self.y + dy))
 
+    def _settle(self) -> None:
+        """A pen statement begins: the pen left down on a dot at the paper's edge goes up
+        (a RUN in between forgets it: ``rom_rules/after_errors``)."""
+        if self.raise_pending:
+            self.raise_pending = False
+            self._set_pen(False)
+
     def _need_scale(self) -> tuple[AxisScale, AxisScale]:
         if self.sx is None or self.sy is None:
             raise BasicError(80)
@@ -255,12 +255,26 @@ class Plotter9862A:
 
     # ----- SCALE, OFFSET, PEN ----------------------------------------
     def scale(self, xmin: Number, xmax: Number, ymin: Number, ymax: Number) -> None:
-        """SCALE: user range onto 0..9999; the user position follows the pen."""
-        sx = AxisScale(_dec(xmin), _dec(xmax), self.recover)
-        sy = AxisScale(_dec(ymin), _dec(ymax), self.recover)
+        """SCALE: user range onto 0..9999."""
+        sx = AxisScale(_dec(xmin), _dec(xmax), self.arith)
+        sy = AxisScale(_dec(ymin), _dec(ymax), self.arith)
         self.sx, self.sy = sx, sy
         self.ox = self.oy = Decimal(0)
-        self.ux, self.uy = sx.user(self.x), sy.user(self.y)
+        # IPLOT's reference is (xmin, ymin), wherever the pen is; a pen left down on a
+        # dot at the edge stays down (rom_rules/tic_limits, scale_mapping)
+        self.ux, self.uy = sx.lo, sy.lo
+        self.raise_pending = False
+
+    def run_reset(self) -> None:
+        """RUN: the scale and OFFSET are gone (PLOT, IPLOT, OFFSET and the axes are
+        ERROR 80 until a SCALE), the character size is the power-on one, the carriage
+        return counts from here; the pen stays as it is, even down on a dot at the
+        edge (``rom_rules/run_sections``, ``after_errors``)."""
+        self.sx = self.sy = None
+        self.ox = self.oy = Decimal(0)
+        self._line_spaces = 0
+        self.cell = CharacterCell()
+        self.raise_pending = False
 
     def offset(self, x: Number, y: Number) -> None:
         """OFFSET: (x, y) becomes the origin of later PLOTs."""
@@ -269,18 +283,21 @@ class Plotter9862A:
 
     def pen(self) -> None:
         """PEN: raise the pen."""
+        self._settle()
         self._set_pen(False)
 
     # ----- PLOT, IPLOT -----------------------------------------------
     def plot(self, x: Number, y: Number, pen: Number | None = None) -> None:
         """PLOT x,y[,pen] in user units relative to the OFFSET origin."""
         self._need_scale()
-        self._goto_user(TRUNCATE.add(_dec(x), self.ox), TRUNCATE.add(_dec(y), self.oy), pen)
+        self._settle()
+        self._goto_user(self.arith.add(_dec(x), self.ox), self.arith.add(_dec(y), self.oy), pen)
 
     def iplot(self, dx: Number, dy: Number, pen: Number | None = None) -> None:
         """IPLOT dx,dy[,pen]: relative to the last PLOT/IPLOT target."""
         self._need_scale()
-        self._goto_user(TRUNCATE.add(self.ux, _dec(dx)), TRUNCATE.add(self.uy, _dec(dy)), pen)
+        self._settle()
+        self._goto_user(self.arith.add(self.ux, _dec(dx)), self.arith.add(self.uy, _dec(dy)), pen)
 
     def _goto_user(self, ux: Decimal, uy: Decimal, pen: Number | None) -> None:
         sx, sy = self._need_scale()
@@ -292,7 +309,7 @@ class Plotter9862A:
             self._set_pen(False)
             self._move_to(px, py)
             self._set_pen(True)
-            self._set_pen(False)
+            self.raise_pending = True
             return
         code = None if pen is None else int(_dec(pen).to_integral_value(ROUND_HALF_UP))
         if code is not None and code > 0:
@@ -317,72 +334,88 @@ class Plotter9862A:
     def _axis(self, horizontal: bool, cross: Number, tic: Number | None,
               start: Number | None, end: Number | None) -> None:
         sx, sy = self._need_scale()
+        self._settle()
         along, across = (sx, sy) if horizontal else (sy, sx)
         o_along, o_across = (self.ox, self.oy) if horizontal else (self.oy, self.ox)
-        c = TRUNCATE.add(_dec(cross), o_across)
-        a0 = TRUNCATE.add(along.lo if start is None else _dec(start), o_along)
-        a1 = TRUNCATE.add(along.hi if end is None else _dec(end), o_along)
-        if _edge(across, c)[1] or _edge(along, a0)[1] or (end is not None and _edge(along, a1)[1]):
+        c = self.arith.add(_dec(cross), o_across)
+        a0 = self.arith.add(along.lo if start is None else _dec(start), o_along)
+        # the default end is the scale's maximum, not shifted by the OFFSET: the paper's
+        # far edge (rom_rules/run_sections_more)
+        a1 = along.hi if end is None else self.arith.add(_dec(end), o_along)
+        # the pen goes up first; then a crossing, a given start or a given end off the
+        # paper is ERROR 82 (the default start is not checked: a reversed scale with an
+        # OFFSET starts off the paper, drawn from the edge)
+        self._set_pen(False)
+        if _edge(across, c)[1] or any(given is not None and _edge(along, v)[1]
+                                      for given, v in ((start, a0), (end, a1))):
             raise BasicError(82)
         pc = across.units(c)
-        a1 = self._clamp_user(along, a1)
 
         def point(a: Decimal) -> tuple[int, int]:
             p = _clip(along.units(a))[0]
             return (p, pc) if horizontal else (pc, p)
 
-        def tic_mark() -> None:
-            # a half tic that would leave the paper is not drawn (plot_axis_edges)
+        def tic_mark(p: int) -> None:
+            # a half tic that would leave the paper is not drawn (plot_axis_edges); after
+            # a tic off the paper (drawn at the edge) the pen goes up (rom_rules/axis_*)
             x, y = self.x, self.y
             for d in (TIC_UNITS, -TIC_UNITS, 0):
                 tx, ty = (x, y + d) if horizontal else (x + d, y)
                 if 0 <= tx <= FULL_SCALE and 0 <= ty <= FULL_SCALE:
                     self._move_to(tx, ty)
+            if not 0 <= p <= FULL_SCALE:
+                self._set_pen(False)
 
-        self._set_pen(False)
         self._move_to(*point(a0))
         self._set_pen(True)
         if tic is not None:
             t = _dec(tic)
-            if abs(TRUNCATE.multiply(t, along.factor)) < 1:
-                # the ROM finds the tics too close only at the second one: a tic at the
-                # start, a move to start + tic, a tic there (probe plot_tic_small)
-                tic_mark()
-                self._move_to(*point(TRUNCATE.add(a0, t)))
-                tic_mark()
-                raise BasicError(82)
-            sign = 1 if a1 >= a0 else -1
-            a = a0
-            while (a - a0) * sign >= 0 and (a1 - a) * sign >= 0:
-                if a != a0:
-                    self._move_to(*point(a))
-                tic_mark()
-                following = TRUNCATE.add(a, t)
-                if following == a:          # the tic is below the 12-digit step of the position
+            p = along.units(a0)
+            tic_mark(p)
+            p_end = _clip(along.units(a1))[0]
+            a, k = a0, 0
+            while True:
+                a, k, before = self.arith.add(a, t), k + 1, p
+                p = along.units(a)
+                if abs(p) > INT16_MAX:      # the pen goes up first (rom_rules/tic_limits)
+                    self._set_pen(False)
+                    raise BasicError(81)
+                # the ROM steps toward the end as if the scale ran upward: a positive tic
+                # goes on while end - p >= 0, a negative one while p - end >= 0, the
+                # difference taken in 16 bits (so a tic running off below the paper of a
+                # reversed scale stops when the difference passes 32767)
+                if (t > 0 and _int16(p_end - p) < 0) or (t < 0 and _int16(p - p_end) < 0):
                     break
-                a = following
+                # a tic from the third on at the unit of the one before: ERROR 82 (the
+                # second may repeat the first: rom_rules/run_sections, tic_spacing)
+                if k >= 2 and p == before:
+                    raise BasicError(82)
+                self._move_to(*point(a))
+                tic_mark(p)
         self._move_to(*point(a1))
         self._set_pen(False)
 
-    @staticmethod
-    def _clamp_user(axis: AxisScale, u: Decimal) -> Decimal:
-        """``u`` limited to the user values of the paper edges."""
-        lo, hi = sorted((axis.lo, axis.hi))
-        return min(max(u, lo), hi)
-
     # ----- lettering -------------------------------------------------
     def label_params(self, height: Number | None = None, aspect: Number | None = None,
-                     angle_rad: Number | None = None, distortion: Number | None = None) -> None:
-        """LABEL (f,height,aspect,angle[,distortion]): set the character cell."""
+                     angle_rad: Number | None = None, distortion: Number | None = None,
+                     angle: Number | None = None, unit: str = "RAD") -> None:
+        """LABEL (f,height,aspect,angle[,distortion]): set the character cell.
+
+        The angle is ``angle`` in ``unit`` (DEG, RAD or GRAD: the ROM takes the
+        mainframe's SIN and COS of it in the current mode), or ``angle_rad``.
+        """
         if height is None:
             return
+        self._settle()
+        self._set_pen(False)        # before the size is checked (rom_rules/run_sections)
         h = _dec(height)
         a = _dec(1 if aspect is None else aspect)
         d = _dec(1 if distortion is None else distortion)
         if abs(h) > SIZE_LIMIT_PCT or a == 0 or abs(h / a * d) > SIZE_LIMIT_PCT:
             raise BasicError(81)
-        angle = float(0 if angle_rad is None else angle_rad)
-        self.cell = CharacterCell.from_label(h, a, angle, d)
+        if angle is None:
+            angle, unit = (0 if angle_rad is None else angle_rad), "RAD"
+        self.cell = CharacterCell.from_label(h, a, _dec(angle), d, unit)
 
     def label(self, text: str, open_: bool = False) -> None:
         """LABEL list: draw ``text`` from the pen position, then CR LF unless ``open_``.
@@ -392,6 +425,7 @@ class Plotter9862A:
         """
         if not text:
             return
+        self._settle()
         self._set_pen(False)
         for ch in text:
             if ch == "\n":
@@ -432,15 +466,17 @@ class Plotter9862A:
         """
         a, b = round_unit(_dec(cx) * 10), round_unit(_dec(cy) * 10)
         (sx, sy), (lx, ly) = self.cell.space, self.cell.line
-        if any(abs(q) > 32767 for q in (a * sx, a * sy, b * lx, b * ly,
-                                        a * sx + b * lx, a * sy + b * ly)):
+        self._settle()
+        self._set_pen(False)        # before the check (rom_rules/run_sections)
+        if any(abs(q) > INT16_MAX for q in (a * sx, a * sy, b * lx, b * ly,
+                                            a * sx + b * lx, a * sy + b * ly)):
             raise BasicError(81)
-        self._set_pen(False)
         self._move_by(*self.cell.step(a, b))
 
     def letter_begin(self) -> None:
         """LETTER: typewriter mode; each key is drawn at once."""
         self.lettering = True
+        self._settle()
         self._set_pen(False)
 
     def letter_key(self, key: str) -> None:

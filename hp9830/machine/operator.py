@@ -195,7 +195,9 @@ class OperatorPanel:
         pending, self.arith.pending = self.arith.pending, None
         self.arith.superseded.clear()
         if pending is not None:      # a recoverable error: the message, then the value used
-            self.display.show(f"{BasicError(pending.code).message()}  {self.display.text}")
+            shown = isinstance(st, (ast.Let, ast.Print, ast.Disp, ast.Write))
+            value = f"  {self.display.text}" if shown else ""     # a PLOT shows no value
+            self.display.show(f"{BasicError(pending.code).message()}{value}")
 
     def store_line(self, text: str) -> None:
         """END OF LINE: a numbered line is stored after the entry check (a bare number

@@ -135,6 +135,8 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         self.unset_scalars.clear()
         self.arrays.clear()
         self.strings.clear()
+        if self.plotter is not None:        # the plotter ROM's state goes with the variables
+            self.plotter.run_reset()
         for line in self.lines:
             st = line.statement
             if isinstance(st, ast.Dim):

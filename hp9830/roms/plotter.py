@@ -9,7 +9,6 @@ keyboard until STOP (or CONT) ends it.
 """
 from __future__ import annotations
 
-import math
 from decimal import Decimal
 
 from ..devices.keyboard import Keyboard
@@ -25,7 +24,7 @@ from ..machine.formatting import PrintLayout
 def require_plotter(machine) -> Plotter9862A:
     """The machine's plotter, switched on at its first use."""
     if machine.plotter is None:
-        machine.plotter = Plotter9862A(machine.arith.recover)
+        machine.plotter = Plotter9862A(machine.arith)
     return machine.plotter
 
 
@@ -54,8 +53,8 @@ def label(machine, params: list[Decimal], spec, items) -> None:
     if params:
         height, aspect, angle = params[:3]
         distortion = params[3] if len(params) > 3 else None
-        p.label_params(height=height, aspect=aspect, angle_rad=radians(machine, angle),
-                       distortion=distortion)
+        p.label_params(height=height, aspect=aspect, distortion=distortion,
+                       angle=angle, unit=machine.arith.angle)
     if spec is None:
         lines: list[str] = []
         layout = PrintLayout(width=72, emit=lines.append)
@@ -77,17 +76,6 @@ def label(machine, params: list[Decimal], spec, items) -> None:
         machine.label_open_line = line if ends_open else ""
         machine.display.show(display_form(line))
     p.label(text, open_=ends_open)
-
-
-def radians(machine, angle: Decimal) -> float:
-    """A LABEL angle in the current unit, in radians for the plotter."""
-    unit = machine.arith.angle
-    value = float(angle)
-    if unit == "DEG":
-        return value * math.pi / 180
-    if unit == "GRAD":
-        return value * math.pi / 200
-    return value
 
 
 def letter_mode(machine, p: Plotter9862A) -> None:
