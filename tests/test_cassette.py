@@ -268,8 +268,9 @@ def test_every_rom_statement_is_stored_word_for_word_as_the_firmware_stores_it()
     program = parse_program(P4.with_suffix(".bas").read_text())
     firmware = {line.number: line.words for line in pd.split_lines(program_file(P4.with_suffix(".tape"), 0).words)}
     here = {line.number: line.words for line in pd.split_lines(program_file_words(program))}
-    # 960 COM after other lines: the firmware refuses it (ERROR 33), the entry here not yet
-    assert set(here) - set(firmware) == {960} and set(firmware) <= set(here)
+    # 960 COM after other lines: refused (ERROR 33) there and here
+    assert set(here) == set(firmware)
+    assert [e.number for e in program.entry_errors if e.code == 33] == [960]
     assert [n for n in firmware if here[n] != firmware[n]] == []
 
 

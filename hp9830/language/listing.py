@@ -64,7 +64,7 @@ def expr(node) -> str:
     if isinstance(node, ast.StrRelation):
         return expr(node.left) + node.op + expr(node.right)
     if isinstance(node, ast.Tab):
-        return f"TAB({expr(node.column)})"
+        return "TAB" + expr(node.column)
     raise TypeError(node)
 
 

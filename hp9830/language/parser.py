@@ -84,6 +84,7 @@ def enter_line(program: Program, raw: str) -> None:
         program.secured.update(program.lines)
         return
     try:
+        check_storable(typed.text, bool(program.lines))
         statement = parse_statement(typed.text)
     except BasicError as err:
         program.entry_errors.append(EntryError(typed.typed, err.code, typed.number))
@@ -91,6 +92,21 @@ def enter_line(program: Program, raw: str) -> None:
     if isinstance(statement, ast.Command):
         return                      # executed when typed (see machine/commands), never stored
     program.lines[typed.number] = ast.Line(typed.number, statement, typed.text)
+
+
+#: a COM line typed while any line is stored (firmware probe tests/firmware/entry/com_rules)
+COM_NOT_FIRST = 33
+
+
+def check_storable(text: str, lines_stored: bool) -> None:
+    """The entry rule that depends on what memory holds already: a COM line is taken only
+    into an empty program memory (the first line typed after SCRATCH or power-on), else
+    ERROR 33 -- a second COM line, one replacing a COM line, one below or above the
+    stored lines alike, before its operands are looked at (``COM`` alone is ERROR 33
+    then, 26 into an empty memory).  A line of lower number may follow it; RUN then
+    finds the COM line not first (``machine/runtime``)."""
+    if text.startswith("COM") and lines_stored:
+        raise BasicError(COM_NOT_FIRST)
 
 
 def parse_statement(text: str) -> ast.Statement:
@@ -118,7 +134,7 @@ def parse_statement(text: str) -> ast.Statement:
             raise err.orig_exc from None
         raise err.orig_exc
     except UnexpectedInput as err:
-        raise BasicError(diagnose(text, err, _parses)) from None
+        raise BasicError(diagnose(text, err, _parses, _prefix_error)) from None
 
 
 def _operand(text: str):
@@ -166,8 +182,16 @@ def _operand_parses(text: str) -> bool:
 
 def _parses(text: str) -> bool:
     """Whether text alone would be a complete statement (used to classify errors)."""
+    return _prefix_error(text) is None
+
+
+def _prefix_error(text: str) -> int | None:
+    """None when text alone is a complete statement, else the entry error of its own
+    (0 when the grammar cannot read it)."""
     try:
         StatementBuilder().transform(lark_parser().parse(text, start="start"))
+    except VisitError as err:
+        return err.orig_exc.code if isinstance(err.orig_exc, BasicError) else 0
     except Exception:
-        return False
-    return True
+        return 0
+    return None

@@ -61,7 +61,7 @@ class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, Expre
     def disp_stmt(self, _, items=()):
         return ast.Disp(tuple(items))
 
-    def bad_leading_separator(self, _):
+    def bad_leading_separator(self, *_):
         raise BasicError(6)
 
     def print_list(self, *parts):
@@ -156,9 +156,11 @@ class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, Expre
     def dim_simple(self, name):
         return ast.DimItem(str(name), ())
 
+    def dim_string_unsized(self, name):
+        raise BasicError(17)                # DIM A$, COM A$: a string needs its length
+
     def dim_stmt(self, _, *items):
-        if any(not i.bounds for i in items):
-            raise BasicError(17)
+        # DIM A is stored as typed; it declares nothing (firmware probe entry/entry_forms)
         return ast.Dim(tuple(items))
 
     def com_stmt(self, _, *items):

@@ -45,19 +45,37 @@ def statement_keyword(text: str) -> str | None:
     return m.group(1) if m else None
 
 
-def diagnose(text: str, err: UnexpectedInput, parses) -> int:
-    """The error number; ``parses(prefix)`` tells whether a prefix is a whole statement."""
+#: a malformed constant before the point where reading stopped is reported first
+#: (``1 END`` typed: the constant 1E has no exponent, ERROR 11)
+CONSTANT_ERRORS = {11, 12, 13}
+
+
+def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
+    """The error number; ``parses(prefix)`` tells whether a prefix is a whole statement,
+    ``prefix_error(prefix)`` the prefix's own error (None: it is a whole statement)."""
     expected = _expected(err)
     pos = _position(err, text)
     if pos < len(text) and text[pos] not in LEGAL:
         return _stray_character(text, pos, parses)
     keyword = statement_keyword(text)
+    before = prefix_error(text[:pos]) if prefix_error is not None and 0 < pos < len(text) else 0
+    if before in CONSTANT_ERRORS:
+        return before
+    tab = _tab_error(text, keyword, pos)
+    if tab:
+        return tab
+    if keyword in LIST_STATEMENTS and 0 < pos < len(text) and before is None:
+        # a whole list, then more: a separator where no item follows is 6, anything else
+        # is the missing separator (PRINT 1 PRINT, PRINT A$+B$: ERROR 8)
+        return 6 if text[pos] in ",;" else 8
     if keyword is None:
         target = IMPLIED_TARGET.match(text)
         if target is None or pos <= target.end():
             return 5
     elif pos < len(keyword):
         return 5
+    if keyword in ("DIM", "COM") and (pos == len(keyword) or text[pos - 1] == ","):
+        return 26                   # DIM, COM 5, COM A,: no variable where one belongs
     if keyword == "DEF":
         return _def_error(text, pos, expected)
     if keyword == "TRANSFER":
@@ -80,7 +98,7 @@ def diagnose(text: str, err: UnexpectedInput, parses) -> int:
         return 31
     if re.search(r"FN[A-Z]$", text[:pos]):
         return 6
-    if expected & END or not expected:
+    if expected & END or not expected or before is None:
         if keyword in LIST_STATEMENTS and ("COMMA" in expected or "SEMI" in expected):
             return 6 if text[pos:pos + 1] in (",", ";") else 8
         if keyword == "MAT" and "SEMI" in expected:
@@ -98,6 +116,25 @@ def diagnose(text: str, err: UnexpectedInput, parses) -> int:
     if "EQUAL" in expected and not operands:
         return 31
     return 6
+
+
+#: where a TAB begins an item: after the keyword, a separator, a string, or the
+#: (select code, format) of WRITE / OUTPUT / LABEL
+_TAB_ITEM_START = re.compile(r'(PRINT|DISP|(WRITE|OUTPUT|LABEL)\([^)]*\))$|.*[,;"$]$')
+
+
+def _tab_error(text: str, keyword: str | None, pos: int) -> int:
+    """TAB is a keyword wherever it is typed: in an operand's place it is ERROR 6
+    (X=TAB(3), PRINT 1+TAB 3, IF TAB 3 THEN 10), and a string after it ERROR 18."""
+    for m in re.finditer("TAB", text):
+        i = m.start()
+        if i > pos or text[:i].count('"') % 2:
+            continue
+        if keyword not in LIST_STATEMENTS | {"WRITE", "OUTPUT"} or not _TAB_ITEM_START.match(text[:i]):
+            return 6
+        if re.match(r"[A-Z]\$", text[i + 3:]):
+            return 18
+    return 0
 
 
 def _mat_error(text: str, pos: int, expected: set[str]) -> int | None:

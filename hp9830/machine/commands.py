@@ -13,7 +13,7 @@ from typing import Optional
 from ..language import ast
 from ..language.entry import MAX_LINE, split_line
 from ..language.listing import list_line
-from ..language.parser import EntryError, parse_statement
+from ..language.parser import EntryError, check_storable, parse_statement
 from .errors import BasicError
 from .memory import free_words_listed
 from .xref import cross_reference
@@ -56,6 +56,9 @@ class Commands:
         """True when a program line was stored."""
         if typed.text and typed.number is not None and typed.number > MAX_LINE and self.auto_number:
             raise BasicError(4)
+        if typed.number is None:            # END OF LINE wants a line number, even before
+            raise BasicError(4)             # a command (firmware probe entry/keys_execute)
+        check_storable(typed.text, bool(self.program.lines))
         statement = parse_statement(typed.text) if typed.text else None
         if isinstance(statement, ast.Command):
             self.command_typed(statement, None)

@@ -193,11 +193,15 @@ class Compiler:
                 m.write_select(select())
                 m.print_list(items)
             return write_free
+        # a TAB in the list moves nothing: the FORMAT places the items (firmware probe
+        # tests/firmware/entry/tab_write_runs: WRITE (15,900)1;TAB 12;2 as without it)
         values = [self.x.text(i) if ast.is_text(i) else self.write_control(i)
                   if isinstance(i, ast.PrintControl) else self.x.number(i)
-                  for i in (item.value for item in st.items)]
+                  for i in (item.value for item in st.items) if not isinstance(i, ast.Tab)]
         spec = self.format_spec(st.format_line)
-        return lambda: m.write(select(), spec(), [v() for v in values])
+        # a ',' or ';' after the last item leaves the printer's line open
+        open_end = bool(st.items) and st.items[-1].separator in (",", ";")
+        return lambda: m.write(select(), spec(), [v() for v in values], open_end)
 
     def write_control(self, item: ast.PrintControl) -> Callable[[], str]:
         """WBYTE n (SPA n) in a WRITE list: the byte (the blanks) as text."""

@@ -149,14 +149,21 @@ class DeviceStatements:
         if select != PRINTER_SELECT_CODE:
             raise BasicError(43)
 
-    def write(self, select: Decimal, spec, values: list) -> None:
-        """WRITE (sc,n): the values through the FORMAT specification, to the printer."""
+    def write(self, select: Decimal, spec, values: list, open_end: bool = False) -> None:
+        """WRITE (sc,n): the values through the FORMAT specification, to the printer.
+
+        The printer's line a PRINT left open is where the WRITE output begins (``PRINT
+        "L";`` then a WRITE of 7 through F5.1 prints ``L  7.0``).  A list ending in ``;``
+        or ``,`` sends no line end: the FORMAT's literals and ``/`` up to its next field
+        are sent, and the line stays open for the next WRITE or PRINT, through a STOP
+        too (firmware probe tests/firmware/entry/tab_write_runs: ``WRITE (15,900)3.5;``
+        ``PRINT "P"`` prints ``  3.5P``)."""
         self.write_select(select)
-        self.display.show("")
-        # the printer's line a PRINT left open is where the WRITE output begins
-        # (``PRINT "L";`` then a WRITE of 7 through F5.1 prints ``L  7.0``)
-        for line in write_lines(spec, values, pending=self.print_layout.take()):
+        lines = write_lines(spec, values, pending=self.print_layout.take())
+        for line in lines[:-1] if open_end else lines:
             self.printer.print_line(line, echo=False)
+        if open_end:
+            self.print_layout.send(lines[-1])
 
     def end_open_print_line(self, keep_shown: bool = False) -> None:
         """The machine waits for the keyboard (INPUT, STOP, END, an error): a line the last

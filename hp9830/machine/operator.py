@@ -164,10 +164,15 @@ class OperatorPanel:
         except BasicError as err:
             try:
                 st = parse_statement("DISP" + typed)
-            except BasicError:
-                # no statement and no expression: an expression that could not be read
-                # (firmware probe text_input: HELLO THERE and ABC typed give ERROR 6)
-                self.display.show(BasicError(6 if err.code == 5 else err.code).message())
+            except BasicError as shown:
+                # no statement and no expression: a line that does not begin with a
+                # letter is read as the list of values to show, so its error is that
+                # list's (firmware probe entry/keys_execute: 1 PRINT 55 and -5 PRINT ERROR
+                # 8, 1 END ERROR 11: a line number does not make EXECUTE store or run a
+                # line); else the expression could not be read (text_input, keys_execute:
+                # HELLO THERE, ABC, HE typed give ERROR 6)
+                code = shown.code if not typed[:1].isalpha() else 6 if err.code == 5 else err.code
+                self.display.show(BasicError(code).message())
                 return
         if not isinstance(st, KEYBOARD_STATEMENTS) and type(st) not in ROM_STATEMENTS:
             self.display.show(BasicError(3).message())

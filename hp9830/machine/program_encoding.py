@@ -283,17 +283,25 @@ class _Encoder:
 
 
 def _format_words(spec: str) -> list[int]:
-    """FORMAT F10.2,3X,E12.4 -> words (count, letter with width, decimals)."""
+    """FORMAT F10.2,3X,E12.4 -> words (count, letter with width, decimals): each item
+    after the first behind a comma word, a repeat count an integer operand before the
+    item (``3F5.1``, ``2B``, ``5"AB"``), a letter a keyword word (``B``, ``X``, ``/``).
+    Firmware probe tests/firmware/entry/format_words: ``FORMAT B`` 4 words, ``B,B`` 6,
+    ``5"AB"`` 6, ``E10.2,B,B`` 11."""
     out: list[int] = []
     pending: int | None = MAINFRAME
     for item in _split_format(spec):
-        if item.startswith('"'):
-            if pending is not None:
+        repeated = re.fullmatch(r'(\d*)(".*")', item)
+        if repeated:                        # "text" or n"text": the count as for a field
+            count, text = repeated.groups()
+            if count:
+                out += [word(pending if pending is not None else NONE, INTEGER, True), int(count)]
+            elif pending is not None:
                 out.append(word(pending))
-            out += string_words(item[1:-1])
+            out += string_words(text[1:-1])
             pending = COMMA
             continue
-        m = re.fullmatch(r"(\d*)([FEX/])(\d*)(?:\.(\d+))?", item)
+        m = re.fullmatch(r"(\d*)([FEBX/])(\d*)(?:\.(\d+))?", item)
         if not m:
             raise ProgramWordsError(f"FORMAT item {item!r} cannot be stored")
         count, letter, width, decimals = m.groups()

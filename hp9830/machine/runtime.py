@@ -16,8 +16,9 @@ from ..devices.keyboard import Keyboard, ScriptError, StopPressed
 from ..devices.printer import Printer
 from ..language import ast
 from ..language.parser import Program
-from .commands import Commands
 from .array_shapes import dimension_conflict
+from .commands import Commands
+from .common_area import com_out_of_place
 from .compiler import Compiler, ProgramChanged, Stop
 from .device_statements import DeviceStatements, KeyboardWait
 from .errors import BasicError, DeviceHang, RunLimit
@@ -80,7 +81,8 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         self.arith = Arithmetic()
         self.number_format = NumberFormat("STANDARD")
         self.scalars: dict[str, Decimal] = {}
-        #: simple variables an assignment made room for before its value failed (no value yet)
+        #: simple variables with words but no value yet: an assignment made room for them
+        #: before its value failed, a COM line names them (from RUN on: entry/com_rules)
         self.unset_scalars: set[str] = set()
         self.arrays: dict[str, NumArray] = {}
         self.strings: dict[str, StrVar] = {}
@@ -142,12 +144,15 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
             if isinstance(st, ast.Dim):
                 for item in st.items:
                     self.declare(item)
+                    if st.keyword == "COM" and not item.bounds:
+                        self.unset_scalars.add(item.name)
         self._fns = {}
         for line in self.lines:
             st = line.statement
             if isinstance(st, ast.Def) and st.body is not None:
                 self._fns[st.letter] = compiler.x.function_body(st.param, st.body)
-        self.prerun_error = dimension_conflict(self.lines)    # ERROR 37 names its line
+        # ERROR 33 (a COM line not first) and 37 name their line
+        self.prerun_error = com_out_of_place(self.lines) or dimension_conflict(self.lines)
         try:
             if self.prerun_error is not None:
                 raise self.prerun_error

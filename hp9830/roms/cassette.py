@@ -208,6 +208,7 @@ def execute(m, st: CassetteStatement, args) -> None:
         m.program.lines.update(lines)
         if kw == "LOAD" and at is None:
             m.scalars.clear()
+            m.unset_scalars.clear()
             m.arrays.clear()
             m.strings.clear()
         if loaded.missing_rom_line is not None:
