@@ -36,8 +36,7 @@ def squeeze(text: str) -> str:
         else:
             out.append(ch.upper())
             if "".join(out).endswith("REM") and len(out) == 3:
-                rest = text[i + 1:]
-                return "REM" + (rest[1:] if rest.startswith(" ") else rest)
+                return "REM" + text[i + 1:]     # the text as typed, its blanks too
     return "".join(out)
 
 

@@ -127,7 +127,7 @@ def statement(st) -> str:
         head = f"DEF FN{st.letter}({st.param})"
         return head + (f"={expr(st.body)}" if st.body is not None else "")
     if isinstance(st, ast.Rem):
-        return "REM " + st.text if st.text else "REM"
+        return "REM" + st.text           # REM Hello, REMARK, REM  two: as typed
     if isinstance(st, ast.NumberMode):
         return st.kind + " " + (expr(st.digits) if st.digits is not None else "")
     if isinstance(st, ast.AngleMode):

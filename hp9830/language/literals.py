@@ -19,8 +19,10 @@ def number_literal(text: str) -> ast.Num:
         sign, mantissa = ("-" if mantissa[0] == "-" else ""), mantissa[1:]
     if mantissa.count(".") > 1:
         raise BasicError(12)
-    if not mantissa or mantissa == ".":
+    if not mantissa:
         raise BasicError(6)
+    if mantissa == ".":
+        mantissa = "0"              # a point alone is the constant 0 (X=-. lists X=-0)
     if "E" in text and not exponent.lstrip("+-").isdigit():
         raise BasicError(11)
     try:

@@ -22,6 +22,19 @@ def _int(token: Token) -> int:
     return int(str(token))
 
 
+#: a line number a statement names (GOTO 100, THEN 100, RESTORE 100)
+FIRST_LINE, LAST_LINE = 1, 9999
+
+
+def _line_number(token: Token) -> int:
+    """A line number after THEN, OF, RESTORE: 1 to 9999, else ERROR 4 (IF X THEN 0,
+    RESTORE 10000: firmware probe tests/firmware/entry/entry_forms)."""
+    number = _int(token)
+    if not FIRST_LINE <= number <= LAST_LINE:
+        raise BasicError(4)
+    return number
+
+
 @v_args(inline=True)
 class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, ExpressionBuilder):
     """Builds the AST from lark's tree; semantic entry checks raise BasicError."""
@@ -130,7 +143,7 @@ class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, Expre
         return number_literal(text)
 
     def restore_stmt(self, _, line=None):
-        return ast.Restore(_int(line) if line is not None else None)
+        return ast.Restore(_line_number(line) if line is not None else None)
 
     # -- declarations -------------------------------------------------------------
     #: the largest subscript bound a numeric DIM takes (``DIM A[256]``, ``DIM K[256,2]``
@@ -188,7 +201,7 @@ class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, Expre
         return ast.Return(value)
 
     def if_stmt(self, _, condition, _then, line):
-        return ast.If(_string_value(condition), _int(line))
+        return ast.If(_string_value(condition), _line_number(line))
 
     def for_stmt(self, _, name, start, _to, limit, _step=None, step=None):
         return ast.For(str(name), start, limit, step)
@@ -213,10 +226,10 @@ class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, Expre
         return ast.Def(str(name), str(param), body)
 
     def fixed_stmt(self, _, digits):
-        return ast.NumberMode("FIXED", _mode_digits(digits))
+        return ast.NumberMode("FIXED", _mode_digits(number_literal(str(digits))))
 
     def float_stmt(self, _, digits):
-        return ast.NumberMode("FLOAT", _mode_digits(digits))
+        return ast.NumberMode("FLOAT", _mode_digits(number_literal(str(digits))))
 
     def standard_stmt(self, _):
         return ast.NumberMode("STANDARD")
@@ -246,10 +259,12 @@ def _eq_chain(node) -> list:
 
 
 def _line_target(expr) -> ast.Num:
-    if isinstance(expr, ast.Num) and expr.value == expr.value.to_integral_value() and "." not in expr.text \
-            and "E" not in expr.text:
+    """GOTO n / GOSUB n without OF: n is a line number, 1 to 9999 typed as a whole
+    number; anything else is an expression that wants OF, ERROR 25 (GOTO X, GOTO 10.5,
+    GOTO 1E2, GOTO 0, GOSUB 10000: firmware probe tests/firmware/entry/entry_forms)."""
+    if isinstance(expr, ast.Num) and expr.text.isdigit() and FIRST_LINE <= expr.value <= LAST_LINE:
         return expr
-    raise BasicError(25 if not isinstance(expr, ast.Num) else 4)
+    raise BasicError(25)
 
 
 def _elements(bounds: tuple[int, ...]) -> int:

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import re
 
+from lark import Token
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from .keywords import STATEMENT_KEYWORDS, longest_first
@@ -25,6 +26,23 @@ LIST_STATEMENTS = {"PRINT", "DISP", "LABEL"}
 
 
 def _expected(err: UnexpectedInput) -> set[str]:
+    """The terminals the statement could go on with where reading stopped.  The parser's
+    states after an operand are shared by every statement (after a variable a PRINT list
+    may take a quoted string), so where the parser can say which terminals it would take
+    in this statement after its pending reductions, that is the set used."""
+    interactive = getattr(err, "interactive_parser", None)
+    if isinstance(err, UnexpectedToken) and interactive is not None and err.token.type == "FORMAT_TEXT":
+        # no terminal of this state matched the text, so lark's set is that of a state
+        # many statements share; the statement's own is where an end of the line would
+        # stop it once the operand before is complete
+        try:
+            interactive.copy().feed_token(Token("$END", ""))
+        except UnexpectedToken as rejected:
+            return set(rejected.expected or ())
+        except Exception:               # pragma: no cover - lark could not simulate
+            pass
+        else:
+            return {"$END"}
     if isinstance(err, UnexpectedCharacters):
         return set(err.allowed or ())
     return set(getattr(err, "expected", ()) or ())
@@ -64,10 +82,14 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
     tab = _tab_error(text, keyword, pos)
     if tab:
         return tab
+    if _string_operand(text, pos):
+        return 18                   # a string where a number belongs: PRINT "A"+B$, AND A$=
     if keyword in LIST_STATEMENTS and 0 < pos < len(text) and before is None:
         # a whole list, then more: a separator where no item follows is 6, anything else
         # is the missing separator (PRINT 1 PRINT, PRINT A$+B$: ERROR 8)
         return 6 if text[pos] in ",;" else 8
+    if keyword in ("WRITE", "OUTPUT") and 0 < pos < len(text) and before is None and text[pos] in ",;":
+        return 6                    # WRITE (15,900);  WRITE (15,900)X;; : no item after it
     if keyword is None:
         target = IMPLIED_TARGET.match(text)
         if target is None or pos <= target.end():
@@ -76,6 +98,9 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         return 5
     if keyword in ("DIM", "COM") and (pos == len(keyword) or text[pos - 1] == ","):
         return 26                   # DIM, COM 5, COM A,: no variable where one belongs
+    code = _statement_error(keyword, text, pos, expected, before)
+    if code:
+        return code
     if keyword == "DEF":
         return _def_error(text, pos, expected)
     if keyword == "TRANSFER":
@@ -104,7 +129,11 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         if keyword == "MAT" and "SEMI" in expected:
             return 8
         return 7
-    operands = bool(expected & OPERAND_START)
+    # a quoted string may follow any PRINT item, so the parser's states after an operand
+    # expect one in every statement: it does not make an operand expected
+    # and right after an operand + - are operators, not the sign of a new operand
+    after_operand = pos > 0 and (text[pos - 1].isalnum() or text[pos - 1] in ')]$."')
+    operands = bool(expected & (OPERAND_START - {"STRING"} - ({"ADDOP"} if after_operand else set())))
     if keyword == "FOR" and "TO" in expected:
         return 28
     if ({"RPAR", "RSQB"} & expected) and not operands:
@@ -116,6 +145,51 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
     if "EQUAL" in expected and not operands:
         return 31
     return 6
+
+
+def _string_operand(text: str, pos: int) -> bool:
+    """Whether reading stopped at a string variable that is an operator's operand."""
+    start = pos - 1 if text[pos:pos + 1] == "$" else pos
+    if not re.match(r"[A-Z]\$", text[start:]) or start == 0:
+        return False
+    return text[start - 1] in "+-*/^(<>#" or re.search(r"(AND|OR|NOT)$", text[:start]) is not None
+
+
+def _statement_error(keyword: str | None, text: str, pos: int, expected: set[str],
+                     before: int | None) -> int:
+    """The errors particular to one statement's operands (firmware probes
+    tests/firmware/entry/entry_forms, entry_misc); 0 when none applies."""
+    at = text[pos:pos + 1]
+    if keyword in ("FIXED", "FLOAT") and pos == len(keyword):
+        return 4                    # FIXED, FIXED N, FIXED (2), FLOAT -1: no digit count
+    if keyword in ("GOTO", "GOSUB"):
+        if "OF" in expected:
+            return 25               # GOTO 100,200: an expression wants OF
+        if "OF" in text[:pos] and "INT" in expected:
+            return 4                # GOTO X OF: no line number
+    if keyword == "RESTORE" and pos == len(keyword):
+        return 4                    # RESTORE X
+    if keyword == "IF" and "THEN" in expected and not text.startswith("THEN", pos):
+        return 24                   # IF X=1 GOTO 100
+    if keyword == "NEXT" and pos == len(keyword):
+        return 27                   # NEXT, NEXT 5: no simple variable
+    if keyword == "NEXT" and pos == len(keyword) + 1 and at == "$":
+        return 18                   # NEXT A$
+    if keyword == "FOR":
+        if pos == len(keyword) or (pos == len(keyword) + 1 and at in "([=") or (
+                pos == len(keyword) + 2 and text[pos - 1].isdigit() and at in "(["):
+            return 27               # FOR =1, FOR 5=1, FOR I(1)=1: no simple variable
+        if at == "$" and pos <= len(keyword) + 1:
+            return 18               # FOR A$=1
+        if "EQUAL" in expected and pos <= len(keyword) + 2:
+            return 30               # FOR I TO 2
+        if before is None and "STEP" not in text[:pos]:
+            return 29               # FOR I=1 TO 2 X, FOR I=1 TO 10 BY 2
+    if keyword == "DATA" and re.match(r"[+-](?![0-9.])", text[pos:]):
+        return 13                   # DATA -, DATA +-1: a sign without a number
+    if keyword == "MAT" and text[:pos] == "MATREAD":
+        return 26                   # MAT READ without a matrix
+    return 0
 
 
 #: where a TAB begins an item: after the keyword, a separator, a string, or the
@@ -131,7 +205,9 @@ def _tab_error(text: str, keyword: str | None, pos: int) -> int:
         if i > pos or text[:i].count('"') % 2:
             continue
         if keyword not in LIST_STATEMENTS | {"WRITE", "OUTPUT"} or not _TAB_ITEM_START.match(text[:i]):
-            return 6
+            # right after an item it is a second item without a separator (PRINT 1 TAB 3)
+            list_item_end = keyword in LIST_STATEMENTS and (text[i - 1].isalnum() or text[i - 1] in ")]")
+            return 8 if list_item_end else 6
         if re.match(r"[A-Z]\$", text[i + 3:]):
             return 18
     return 0

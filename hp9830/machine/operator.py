@@ -177,6 +177,9 @@ class OperatorPanel:
         if not isinstance(st, KEYBOARD_STATEMENTS) and type(st) not in ROM_STATEMENTS:
             self.display.show(BasicError(3).message())
             return
+        # the line read, its simple variables have their words, a value or not (firmware
+        # probe entry/keys_execute: Q typed is ERROR 40 and LIST shows 6 words fewer)
+        self.unset_scalars.update(node.name for node in ast.walk(st) if isinstance(node, ast.Var))
         self.last_number = None
         try:
             compiler = Compiler(self)
