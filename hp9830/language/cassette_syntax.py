@@ -10,10 +10,10 @@ trailing blank, like END.
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
 from typing import Any, Callable
 
-from .nodes import dataclass
-from ..machine.errors import BasicError
+from ..numbers.errors import BasicError
 from .operands import split_operands
 
 KEYWORDS = ("REWIND", "TLIST", "STORE", "LOAD", "MARK", "FIND", "LINK", "MERGE")

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from lark import Token, Transformer, v_args
 
-from ..machine.errors import BasicError
+from ..numbers.errors import BasicError
 from . import ast
 
 #: commands: typed with or without a line number they are executed at once, never stored
