@@ -4,6 +4,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+from hp9830.language.listing import list_line
 from hp9830.language.parser import parse_program
 from hp9830.machine.memory import _stored_line_words
 
@@ -47,3 +48,19 @@ def test_com_refused_before_its_operands_are_read():
     assert [(e.number, e.code) for e in program.entry_errors] == [(20, 33)]
     program = parse_program("20 COM\n")
     assert [(e.number, e.code) for e in program.entry_errors] == [(20, 26)]
+
+
+def test_a_bad_of_list_is_error_14_after_a_constant_selector_and_4_after_a_variable():
+    errors = (HERE / "of_data.entry_errors.txt").read_text()
+    for line, number in (("20 GOTO 2 OF", 14), ("90 GOTO 2 OF 1.5", 14), ("10 GOTO X OF", 4),
+                         ("50 GOTO X OF 0", 4), ("70 GOTO X OF 100,0", 4)):
+        assert f"{line}\n    => ERROR {number} IN LINE {line.split()[0]}" in errors
+    program = parse_program("20 GOTO 2 OF\n50 GOTO X OF 0\n90 GOTO 2 OF 1.5\n99 END\n")
+    assert [e.message() for e in program.entry_errors] == [
+        "ERROR 14 IN LINE 20", "ERROR 4 IN LINE 50", "ERROR 14 IN LINE 90"]
+
+
+def test_a_signed_zero_in_data_lists_as_zero():
+    assert "160 DATA 0\n170 DATA 0,0\n" in (HERE / "of_data.printer.txt").read_text()
+    program = parse_program("160 DATA -0\n170 DATA -0.0,+0,-5\n")
+    assert [list_line(line) for line in program.lines.values()] == ["160 DATA 0", "170 DATA 0,0,-5"]

@@ -140,7 +140,10 @@ class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, Expre
         text = str(token)
         if text.startswith('"'):
             return ast.Str(text[1:-1])
-        return number_literal(text)
+        item = number_literal(text)
+        if not item.value and item.text.startswith("-"):
+            return ast.Num(item.value, item.text[1:])   # DATA -0 lists as 0 (entry/of_data)
+        return item
 
     def restore_stmt(self, _, line=None):
         return ast.Restore(_line_number(line) if line is not None else None)
@@ -189,10 +192,10 @@ class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, Expre
 
     # -- control --------------------------------------------------------------------
     def goto_stmt(self, _, target, of=None, lines=None):
-        return ast.Goto(target, tuple(lines) if lines else ()) if of else ast.Goto(_line_target(target))
+        return ast.Goto(target, _of_lines(target, lines)) if of else ast.Goto(_line_target(target))
 
     def gosub_stmt(self, _, target, of=None, lines=None):
-        return ast.Gosub(target, tuple(lines) if lines else ()) if of else ast.Gosub(_line_target(target))
+        return ast.Gosub(target, _of_lines(target, lines)) if of else ast.Gosub(_line_target(target))
 
     def line_list(self, *numbers_):
         return [_int(n) for n in numbers_]
@@ -265,6 +268,20 @@ def _line_target(expr) -> ast.Num:
     if isinstance(expr, ast.Num) and expr.text.isdigit() and FIRST_LINE <= expr.value <= LAST_LINE:
         return expr
     raise BasicError(25)
+
+
+def of_list_error(target) -> int:
+    """The error of a bad line in an OF list: ERROR 14 after a constant selector
+    (GOTO 2 OF, GOTO 2 OF 1.5), ERROR 4 after any other (GOTO X OF 100,0): firmware
+    probe tests/firmware/entry/of_data."""
+    return 14 if isinstance(target, ast.Num) else 4
+
+
+def _of_lines(target, lines) -> tuple[int, ...]:
+    """The line numbers of GOTO/GOSUB ... OF, each 1 to 9999."""
+    if any(not FIRST_LINE <= n <= LAST_LINE for n in lines or ()):
+        raise BasicError(of_list_error(target))
+    return tuple(lines) if lines else ()
 
 
 def _elements(bounds: tuple[int, ...]) -> int:

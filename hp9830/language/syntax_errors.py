@@ -20,6 +20,7 @@ from .keywords import STATEMENT_KEYWORDS, longest_first
 KEYWORD = re.compile("(" + "|".join(longest_first(STATEMENT_KEYWORDS)) + ")")
 IMPLIED_TARGET = re.compile(r"[A-Z][0-9]?\$?")
 END = {"$END", "<END-OF-FILE>"}
+_CONSTANT = re.compile(r"(\d+\.?\d*|\.\d+)(E[+-]?\d+)?")
 OPERAND_START = {"NUMBER", "NAME", "PI", "FUNC", "RND", "FN", "DET", "LEN", "POS", "VAL",
                  "ADDOP", "NOT", "STRING", "STRNAME", "SIGNED_NUMBER"}
 LIST_STATEMENTS = {"PRINT", "DISP", "LABEL"}
@@ -165,8 +166,12 @@ def _statement_error(keyword: str | None, text: str, pos: int, expected: set[str
     if keyword in ("GOTO", "GOSUB"):
         if "OF" in expected:
             return 25               # GOTO 100,200: an expression wants OF
-        if "OF" in text[:pos] and "INT" in expected:
-            return 4                # GOTO X OF: no line number
+        if "OF" in text[:pos]:
+            selector = text[len(keyword):text.index("OF")].strip()
+            if _CONSTANT.fullmatch(selector):
+                return 14           # GOTO 2 OF, GOTO 2 OF 1.5: after a constant selector
+            if "INT" in expected:
+                return 4            # GOTO X OF: no line number
     if keyword == "RESTORE" and pos == len(keyword):
         return 4                    # RESTORE X
     if keyword == "IF" and "THEN" in expected and not text.startswith("THEN", pos):

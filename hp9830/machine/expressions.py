@@ -91,13 +91,7 @@ class ExpressionCompiler:
         if self.parameter is not None and self.parameter[0] == name:
             cell = self.parameter[1]
             return lambda: cell[0]
-
-        def read() -> Decimal:
-            try:
-                return scalars[name]
-            except KeyError:
-                raise BasicError(40) from None
-        return read
+        return operations.reader(scalars, ("var", name))
 
     def _element(self, node: ast.Element) -> Num:
         array = self.m.array_getter(node.name, len(node.subscripts))
