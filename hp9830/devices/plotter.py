@@ -103,6 +103,7 @@ from pathlib import Path
 from typing import Any, Union
 
 from hp9830.devices.lettering import CharacterCell, char_code, glyph_moves, round_unit
+from hp9830.devices.plotter_scale import FULL_SCALE, AxisScale, clip, edge, int16
 from hp9830.machine.errors import BasicError
 from hp9830.numbers import TRUNCATE, ArithmeticUnit
 from hp9830.outfiles import write_atomic
@@ -110,7 +111,6 @@ from hp9830.outfiles import write_atomic
 Number = Union[Decimal, int, float]
 
 SELECT_CODE = 14
-FULL_SCALE = 9999
 TIC_UNITS = 48
 INT16_MAX = 32767
 SIZE_LIMIT_PCT = Decimal("18.4")
@@ -128,65 +128,6 @@ def _dec(v: Any) -> Decimal:
     if isinstance(v, int):
         return TRUNCATE.create_decimal(v)
     return TRUNCATE.create_decimal(str(v))
-
-
-class AxisScale:
-    """One axis of SCALE: user units -> plotter units, p = u·factor + base.
-
-    factor = 9999/(max - min) and base = -min·factor with the machine's arithmetic, its
-    recoverable errors included: SCALE 5,5,0,1 is ERROR 103 (9999/0 gives the largest
-    number) and ERROR 100 (the base overflows), and the scale stays in force; a PLOT
-    on it then overflows to the largest number, which the base takes back to 0
-    (``rom_rules/run_sections``).
-    """
-
-    def __init__(self, lo: Decimal, hi: Decimal, arith: ArithmeticUnit) -> None:
-        self.lo, self.hi, self.arith = lo, hi, arith
-        self.factor = arith.div(Decimal(FULL_SCALE), arith.sub(hi, lo))
-        self.base = -arith.mul(lo, self.factor)
-
-    def exact(self, u: Decimal) -> Decimal:
-        """Plotter units for user value ``u`` before rounding."""
-        return self.arith.add(self.arith.mul(u, self.factor), self.base)
-
-    def units(self, u: Decimal) -> int:
-        """Plotter unit for user value ``u`` (not clipped)."""
-        return _rounded(self.exact(u))
-
-
-def _rounded(v: Decimal) -> int:
-    """A plotter unit, rounded half up (beyond 10^9 held at 10^9)."""
-    if abs(v) > 10 ** 9:
-        return 10 ** 9 if v > 0 else -(10 ** 9)
-    return int(v.to_integral_value(rounding=ROUND_HALF_UP))
-
-
-def _edge(axis: AxisScale, u: Decimal) -> tuple[int, bool]:
-    """The plotter unit for user value u, and whether it lies off the paper.
-
-    Off the paper means below 0 or from 10000 up before rounding; a value that
-    only rounds up to 10000 is drawn at 9999 (``plot_clip_edges``: x = 100.01 of
-    0..100 is 9999.9999 and is drawn to the edge; -0.01 is off).
-    """
-    v = axis.exact(u)
-    if v < 0:
-        return 0, True
-    if v >= 10000:
-        return FULL_SCALE, True
-    return min(_rounded(v), FULL_SCALE), False
-
-
-def _int16(v: int) -> int:
-    """``v`` as the ROM's 16-bit two's complement arithmetic leaves it."""
-    return (v + 32768) % 65536 - 32768
-
-
-def _clip(p: int) -> tuple[int, bool]:
-    if p < 0:
-        return 0, True
-    if p > FULL_SCALE:
-        return FULL_SCALE, True
-    return p, False
 
 
 class Plotter9862A:
@@ -301,7 +242,7 @@ class Plotter9862A:
 
     def _goto_user(self, ux: Decimal, uy: Decimal, pen: Number | None) -> None:
         sx, sy = self._need_scale()
-        (px, cx), (py, cy) = _edge(sx, ux), _edge(sy, uy)
+        (px, cx), (py, cy) = edge(sx, ux), edge(sy, uy)
         self.ux, self.uy = ux, uy
         if cx or cy:
             # off the paper: the pen code is not used; the pen goes up to the edge and
@@ -346,13 +287,13 @@ class Plotter9862A:
         # paper is ERROR 82 (the default start is not checked: a reversed scale with an
         # OFFSET starts off the paper, drawn from the edge)
         self._set_pen(False)
-        if _edge(across, c)[1] or any(given is not None and _edge(along, v)[1]
+        if edge(across, c)[1] or any(given is not None and edge(along, v)[1]
                                       for given, v in ((start, a0), (end, a1))):
             raise BasicError(82)
         pc = across.units(c)
 
         def point(a: Decimal) -> tuple[int, int]:
-            p = _clip(along.units(a))[0]
+            p = clip(along.units(a))[0]
             return (p, pc) if horizontal else (pc, p)
 
         def tic_mark(p: int) -> None:
@@ -372,7 +313,7 @@ class Plotter9862A:
             t = _dec(tic)
             p = along.units(a0)
             tic_mark(p)
-            p_end = _clip(along.units(a1))[0]
+            p_end = clip(along.units(a1))[0]
             a, k = a0, 0
             while True:
                 a, k, before = self.arith.add(a, t), k + 1, p
@@ -384,7 +325,7 @@ class Plotter9862A:
                 # goes on while end - p >= 0, a negative one while p - end >= 0, the
                 # difference taken in 16 bits (so a tic running off below the paper of a
                 # reversed scale stops when the difference passes 32767)
-                if (t > 0 and _int16(p_end - p) < 0) or (t < 0 and _int16(p - p_end) < 0):
+                if (t > 0 and int16(p_end - p) < 0) or (t < 0 and int16(p - p_end) < 0):
                     break
                 # a tic from the third on at the unit of the one before: ERROR 82 (the
                 # second may repeat the first: rom_rules/run_sections, tic_spacing)
