@@ -23,9 +23,9 @@ LIST shows the keyword, a blank, the operands as stored (``SORT D,R,1,2``, ``SER
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 from typing import Any, Callable
 
+from .nodes import dataclass
 from ..numbers.errors import BasicError
 from . import ast
 from .operands import split_operands

@@ -5,11 +5,12 @@ Numeric constants carry their value (a 12-digit Decimal) and the text LIST print
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields, is_dataclass
+from dataclasses import field, fields, is_dataclass
 from decimal import Decimal
 from typing import Optional, Union
 
 from .format_spec import FormatSpec
+from .nodes import dataclass
 
 
 # ---- expressions ---------------------------------------------------------------

@@ -10,9 +10,9 @@ trailing blank, like END.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 from typing import Any, Callable
 
+from .nodes import dataclass
 from ..numbers.errors import BasicError
 from .operands import split_operands
 

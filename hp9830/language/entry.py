@@ -7,8 +7,7 @@ The line number is read from the blank-free text, so ``290 3=X`` is line 2903.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
+from .nodes import dataclass
 
 BUFFER = 80
 DIGITS_OR_BLANK = set("0123456789 ")

@@ -6,9 +6,9 @@ lays values out through a spec is the machine's business (``machine/format_spec.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Union
 
+from .nodes import dataclass
 from ..numbers.errors import BasicError
 
 IMPROPER_FORMAT = 32  # improper FORMAT specification (entry)
