@@ -160,10 +160,10 @@ def test_singular_3x3_cancels_exactly_det_0_and_inv_refused():
 
 
 def test_det_of_the_classic_singular_matrix():
-    """[[1,2,3],[4,5,6],[7,8,9]]: row-order elimination cancels exactly (DET 0, as the manual
-    notes for a singular matrix)."""
+    """[[1,2,3],[4,5,6],[7,8,9]]: elimination with INV's pivoting leaves a round-off pivot,
+    the firmware prints DET -7.80000E-11 (tests/firmware/matrix/mat_det, line 50)."""
     a = matrix([[1, 2, 3], [4, 5, 6], [7, 8, 9]])
-    assert rom()._determinant(a) == 0
+    assert format_number(rom()._determinant(a)).strip() == "-7.80000E-11"
 
 
 @pytest.mark.parametrize("values, det", [

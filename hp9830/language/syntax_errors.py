@@ -85,7 +85,8 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         return tab
     if _string_operand(text, pos):
         return 18                   # a string where a number belongs: PRINT "A"+B$, AND A$=
-    if keyword in LIST_STATEMENTS and 0 < pos < len(text) and before is None:
+    if (keyword in LIST_STATEMENTS or text.startswith("MATPRINT")) and 0 < pos < len(text) \
+            and before is None:
         # a whole list, then more: a separator where no item follows is 6, anything else
         # is the missing separator (PRINT 1 PRINT, PRINT A$+B$: ERROR 8)
         return 6 if text[pos] in ",;" else 8

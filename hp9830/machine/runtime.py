@@ -149,7 +149,8 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         self._fns = {}
         for line in self.lines:
             st = line.statement
-            if isinstance(st, ast.Def) and st.body is not None:
+            # the first DEF FN of a letter is the one called (firmware probe control/flow_more)
+            if isinstance(st, ast.Def) and st.body is not None and st.letter not in self._fns:
                 self._fns[st.letter] = compiler.x.function_body(st.param, st.body)
         # ERROR 33 (a COM line not first) and 37 name their line
         self.prerun_error = com_out_of_place(self.lines) or dimension_conflict(self.lines)

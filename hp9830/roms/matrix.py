@@ -167,19 +167,23 @@ class MatrixROM:
         return [row[n:] for row in work]
 
     def _determinant(self, a: Matrix) -> Decimal:
-        """Forward elimination in row order (rows exchanged only for a zero pivot), the
-        product of the pivots: DET of [1 2; 3 4] is exactly -2 on the machine, which the
-        pivoting of INV would not give (3 * 0.66666666667)."""
+        """Forward elimination with the pivoting of INV (the largest magnitude in the
+        column, the first such row; a row exchange changes the sign), the product of the
+        pivots; an exactly zero pivot column gives 0.  Firmware probe matrix/mat_det: DET
+        of [1 2 3; 4 5 6; 7 8 9] is -7.8E-11, of the 5x5 Hilbert matrix 3.74929521946E-12."""
         ar = self.m.arith
         n = len(a)
         work = [row[:] for row in a]
         det = ONE
         for k in range(n):
-            r = next((r for r in range(k, n) if work[r][k] != 0), None)
-            if r is None:
+            best = k
+            for r in range(k + 1, n):
+                if abs(work[r][k]) > abs(work[best][k]):
+                    best = r
+            if work[best][k] == 0:
                 return ZERO
-            if r != k:
-                work[k], work[r] = work[r], work[k]
+            if best != k:
+                work[k], work[best] = work[best], work[k]
                 det = ar.neg(det)
             det = ar.mul(det, work[k][k])
             self._clear_column(work, k, range(k + 1, n))
