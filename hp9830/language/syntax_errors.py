@@ -83,6 +83,10 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
     tab = _tab_error(text, keyword, pos)
     if tab:
         return tab
+    if _STRING_FUNCTION_OPEN.search(text[:pos]):
+        return 71                   # firmware probe control/string_rules (str_entry)
+    if _STRING_SECOND.search(text[:pos]):
+        return 19
     if _string_operand(text, pos):
         return 18                   # a string where a number belongs: PRINT "A"+B$, AND A$=
     if (keyword in LIST_STATEMENTS or text.startswith("MATPRINT")) and 0 < pos < len(text) \
@@ -154,7 +158,16 @@ def _string_operand(text: str, pos: int) -> bool:
     start = pos - 1 if text[pos:pos + 1] == "$" else pos
     if not re.match(r"[A-Z]\$", text[start:]) or start == 0:
         return False
+    if text[start - 1] == "=" and text.startswith("IF"):
+        return True                 # IF 1=A$ THEN 20: a string after a number's relation
     return text[start - 1] in "+-*/^(<>#" or re.search(r"(AND|OR|NOT)$", text[:start]) is not None
+
+
+#: LEN(, POS( and VAL( take a string variable only: LEN("ABC"), LEN(X), VAL("2") are ERROR 71
+_STRING_FUNCTION_OPEN = re.compile(r"(LEN|POS|VAL)\($")
+#: POS's second operand, and what a string is compared with, must be a string (POS(A$,5),
+#: IF A$=1 THEN 20: ERROR 19)
+_STRING_SECOND = re.compile(r"(POS\(|IF)[A-Z]\$(\[[^]]*\])?(,|=|#|<>|<=|>=|<|>)$")
 
 
 def _statement_error(keyword: str | None, text: str, pos: int, expected: set[str],

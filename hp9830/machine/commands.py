@@ -98,6 +98,8 @@ class Commands:
             start = args[0] if args else 10
             self.auto_number = (start, args[1] if len(args) > 1 else 10)
         elif word == "TRACE":
+            if len(args) > 1 and args[0] > args[1]:
+                raise BasicError(4)         # TRACE 370,360 (firmware probe control/trace_ranges)
             self.trace_range = (args[0], args[1] if len(args) > 1 else args[0]) if args else (1, MAX_LINE)
             self.apply_trace()
         elif word == "NORMAL":
@@ -153,6 +155,8 @@ class Commands:
         return resume
 
     def scratch(self) -> None:
+        self.common.clear()
+        self.common_names = []
         self.program.lines.clear()
         self.lines = []
         self.ops = []

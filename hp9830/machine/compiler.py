@@ -264,6 +264,10 @@ class Compiler:
         if st.line is not None:
             first = next((k for k, (pos, _) in enumerate(m.data) if self.lines[pos].number >= st.line),
                          len(m.data))
+            if all(line.number != st.line for line in self.lines):
+                def missing() -> None:      # RESTORE 9999: ERROR 44 when it runs (probe
+                    raise BasicError(44)    # control/read_restore)
+                return missing
 
         def restore() -> None:
             m.data_pointer = first

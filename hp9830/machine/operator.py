@@ -107,9 +107,12 @@ class OperatorPanel:
                 return self.restart_position()
             # after a fatal error the GOSUB and FOR stacks are gone (900 GOSUB 900 runs
             # out of memory again only as deep as the first time)
+            # and the DATA pointer is back at the first item (control/read_restore: READ Z,A$
+            # after CONT 300 reads the first two items again)
             if halt.kind == "error":
                 self.gosub_stack.clear()
                 self.for_stack.clear()
+                self.data_pointer = 0
             return pos
         if halt.kind in ("stop", "recoverable"):
             return halt.resume

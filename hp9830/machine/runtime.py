@@ -18,7 +18,7 @@ from ..language import ast
 from ..language.parser import Program
 from .array_shapes import dimension_conflict
 from .commands import Commands
-from .common_area import com_out_of_place
+from .common_area import bind_common, check_common, com_out_of_place, keep_common
 from .compiler import Compiler, ProgramChanged, Stop
 from .device_statements import DeviceStatements, KeyboardWait
 from .errors import BasicError, DeviceHang, RunLimit
@@ -84,6 +84,10 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         #: simple variables with words but no value yet: an assignment made room for them
         #: before its value failed, a COM line names them (from RUN on: entry/com_rules)
         self.unset_scalars: set[str] = set()
+        #: the common area: (kind, value) of each COM place, kept across RUN and LOAD,
+        #: and the names the last RUN bound to its places (``common_area``)
+        self.common: list[tuple] = []
+        self.common_names: list[tuple] = []
         self.arrays: dict[str, NumArray] = {}
         self.strings: dict[str, StrVar] = {}
         self.gosub_stack: list[int] = []
@@ -133,6 +137,7 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         compiler = Compiler(self)
         self.data = [(i, item) for i, line in enumerate(self.lines)
                      if isinstance(line.statement, ast.Data) for item in line.statement.items]
+        keep_common(self)                   # the COM values stay in their places
         self.scalars.clear()
         self.unset_scalars.clear()
         self.arrays.clear()
@@ -153,7 +158,8 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
             if isinstance(st, ast.Def) and st.body is not None and st.letter not in self._fns:
                 self._fns[st.letter] = compiler.x.function_body(st.param, st.body)
         # ERROR 33 (a COM line not first) and 37 name their line
-        self.prerun_error = com_out_of_place(self.lines) or dimension_conflict(self.lines)
+        self.prerun_error = (com_out_of_place(self.lines) or check_common(self, self.lines)
+                             or dimension_conflict(self.lines))
         try:
             if self.prerun_error is not None:
                 raise self.prerun_error
@@ -168,6 +174,7 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
             self.strings.clear()
         else:
             self.declare_implicit()
+            bind_common(self, self.lines)
         self.apply_trace()
         self.program_word_count = (stored_program_words(self.lines)
                                    + named_function_words(self))

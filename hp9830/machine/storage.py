@@ -95,31 +95,44 @@ class StrVar:
         return self.value if self.value is not None else ""
 
     def substring(self, start: int | None, end: int | None) -> str:
+        """A$[s] / A$[s,e] read (firmware probes control/string_slices, string_slices2):
+        s or e below 1 is ERROR 42; e below s-1 ERROR 72; e = s-1 the empty string; s past
+        the string's end + 1 ERROR 72; an e past the end (or the DIM) reads to the end."""
         text = self.text()
         if start is None:
             return text
-        if start < 1 or (end is not None and end < start - 1):
+        if start < 1 or (end is not None and end < 1):
             raise BasicError(42)
-        if end is not None and end == start - 1 and start <= self.size:
-            return ""
-        if start > len(text) + 1:       # beyond the string as it stands (firmware probes:
-            raise BasicError(72)        # A$[70] of an empty A$ of DIM 80, A$[7] of DIM 5)
-        if start > self.size or (end is not None and end > self.size):
-            raise BasicError(42)
+        if end is not None:
+            if end < start - 1:
+                raise BasicError(72)
+            if end == start - 1:
+                return ""
+        if start > len(text) + 1:       # beyond the string as it stands (A$[70] of an empty
+            raise BasicError(72)        # A$ of DIM 80, A$[7] of DIM 5)
         return text[start - 1:end] if end is not None else text[start - 1:]
 
     def assign(self, value: str, start: int | None = None, end: int | None = None) -> None:
+        """A$=..., A$[s]=..., A$[s,e]=...: s or e below 1 ERROR 42, e below s-1 ERROR 72,
+        e = s-1 changes nothing, s past the end + 1 ERROR 73, e past the DIM or a result
+        longer than the DIM ERROR 74; A$[s,e] is padded with blanks to its e-s+1
+        characters, A$[s] ends the string with the value."""
         if start is None:
             if len(value) > self.size:
                 raise BasicError(74)
             self.value = value
             return
-        if start < 1 or (end is not None and end < start):
+        if start < 1 or (end is not None and end < 1):
             raise BasicError(42)
+        if end is not None:
+            if end < start - 1:
+                raise BasicError(72)
+            if end == start - 1:
+                return
         if start > len(self.text()) + 1:    # A$[9]="X" of an empty A$: ERROR 73
             raise BasicError(73)
-        if start > self.size or (end is not None and end > self.size):
-            raise BasicError(42)
+        if end is not None and end > self.size:
+            raise BasicError(74)
         text = self.text().ljust(start - 1)
         if end is None:
             new = text[:start - 1] + value

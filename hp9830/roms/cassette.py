@@ -23,6 +23,7 @@ from ..language.parser import parse_program, parse_statement
 from ..machine import compiler
 from ..machine import program_decoding as pd
 from ..machine import program_encoding as pe
+from ..machine.common_area import keep_common
 from ..machine import program_words as pw
 from ..machine.errors import BasicError
 from ..machine.storage import NumArray
@@ -207,6 +208,7 @@ def execute(m, st: CassetteStatement, args) -> None:
         m.program.lines.clear()
         m.program.lines.update(lines)
         if kw == "LOAD" and at is None:
+            keep_common(m)                  # the COM values stay for the next RUN
             m.scalars.clear()
             m.unset_scalars.clear()
             m.arrays.clear()

@@ -1,0 +1,4 @@
+10 COM A,B
+20 PRINT "F0";A;B
+30 A=A+1
+40 END

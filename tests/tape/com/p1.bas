@@ -1,0 +1,3 @@
+10 COM A
+20 PRINT "F1";A
+30 END

@@ -1,0 +1,3 @@
+20 COM A,B
+10 PRINT "F2"
+30 END

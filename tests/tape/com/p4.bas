@@ -1,0 +1,3 @@
+10 COM B,A
+20 PRINT "F4";A;B
+30 END

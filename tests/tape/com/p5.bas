@@ -1,0 +1,2 @@
+10 PRINT "F5";A
+20 END

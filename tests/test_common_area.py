@@ -1,0 +1,41 @@
+"""The common area: COM values kept by position across RUN and LOAD, against the firmware.
+
+``tests/tape/com/c1`` was run on the genuine 9830A firmware with ``com.tape`` mounted (files
+0-5 the programs ``p0.bas`` .. ``p5.bas``): a main program with ``COM A,B`` sets A=7, B=8;
+LOAD 0 and RUN (twice), LOAD 1 (``COM A``), LOAD 4 (``COM B,A``), LOAD 3 (``COM A[3],B$[4]``:
+ERROR 34), LOAD 2 (COM not first: ERROR 33), LOAD 5 (no COM: ERROR 40), LOAD 0 again.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from hp9830.devices.cassette import CassetteDrive, TapeImage
+from hp9830.devices.keyboard import Keyboard
+from hp9830.runner import run_program
+
+COM = Path(__file__).parent / "tape" / "com"
+
+
+def test_com_values_are_kept_by_place_across_load_and_run():
+    drive = CassetteDrive(TapeImage.read(COM / "com.tape"))
+    result = run_program((COM / "c1.bas").read_text(), Keyboard.from_file(COM / "c1.inputs"), tape=drive)
+    assert result.printer == (COM / "c1.printer.txt").read_text()
+    errors = [s for s in result.display if s.startswith("ERROR")]
+    firmware = [s for s in (COM / "c1.display.txt").read_text().splitlines() if s.startswith("ERROR")]
+    assert errors == firmware
+
+
+def test_a_com_item_of_another_kind_is_error_34_and_scratch_empties_the_area():
+    src = "10 COM A,B\n20 PRINT A;B\n30 END\n"
+    from hp9830.machine.common_area import check_common
+    from hp9830.language.parser import parse_program
+    from hp9830.machine.runtime import Machine
+    m = Machine(parse_program(src))
+    m.load()
+    m.scalars["A"] = 1
+    m.load()
+    assert m.scalars["A"] == 1 and "B" in m.unset_scalars
+    other = parse_program("10 COM A$[4]\n20 END\n").ordered()
+    assert check_common(m, other).code == 34
+    m.scratch()
+    assert m.common == [] and check_common(m, other) is None
