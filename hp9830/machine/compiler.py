@@ -361,8 +361,8 @@ class Compiler:
             scalars[name] = start()
             lim, stp = limit(), step()
             for k in range(len(frames) - 1, -1, -1):
-                if frames[k][0] == name:
-                    del frames[k:]
+                if frames[k][0] == name:    # only the variable's own frame goes; loops
+                    del frames[k]           # begun inside it stay (probe control/nesting)
                     break
             if compare(scalars[name], lim) * (1 if stp >= 0 else -1) > 0:
                 return after + 1

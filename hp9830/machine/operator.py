@@ -106,10 +106,11 @@ class OperatorPanel:
                 self.display.show("ERROR 44")
                 return self.restart_position()
             # after a fatal error the GOSUB and FOR stacks are gone (900 GOSUB 900 runs
-            # out of memory again only as deep as the first time)
-            # and the DATA pointer is back at the first item (control/read_restore: READ Z,A$
-            # after CONT 300 reads the first two items again)
-            if halt.kind == "error":
+            # out of memory again only as deep as the first time), after END too, and the
+            # DATA pointer is back at the first item (control/read_restore: READ Z,A$ after
+            # CONT 300 reads the first two items again; control/data_cont: END, then CONT 50
+            # reads the first item again, where a STOP's CONT n reads on)
+            if halt.kind in ("error", "end"):
                 self.gosub_stack.clear()
                 self.for_stack.clear()
                 self.data_pointer = 0
