@@ -219,12 +219,18 @@ class PrintLayout:
         self._held = True
 
     def separator(self, sep: str) -> None:
-        """',' moves to the next 15-column zone start; ';' or '' pads a number's field."""
+        """';' or '' pads a number's field; ',' pads it too, then moves to the next
+        15-column zone start."""
         if self._held or self._after_tab:
             self._held = self._after_tab = False
             self._number_start = None
             return
         if sep == ",":
+            # a number's field (the ';' padding) is laid down first, then the zone is
+            # the next one after it: a 14-character FIXED 11 number takes two zones
+            # (firmware probe tests/firmware/printing/std_fixed_zones)
+            if self._number_start is not None:
+                self._pad_to(self._number_start + semicolon_field(self._number_length))
             self._pad_to(-(-len(self._line) // self.ZONE) * self.ZONE)
         elif sep in (";", ""):
             if self._number_start is not None:
