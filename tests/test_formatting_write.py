@@ -143,10 +143,15 @@ def test_trailing_semicolon_continues_the_line() -> None:
     assert write_lines(spec, [D(2)], pending=first[-1]) == ["      1.00      2.00"]
 
 
-def test_format_without_field_and_numeric_value_is_invalid() -> None:
-    with pytest.raises(BasicError) as err:
-        write_lines(parse_format('"A"'), [D(1)])
-    assert err.value.code == 84
+def test_format_without_field_sends_its_literals_then_the_value() -> None:
+    # firmware probe tests/firmware/writing/write_forms: FORMAT "A",/,"B" and WRITE 1
+    assert write_lines(parse_format('"A",/,"B"'), [D(1)]) == ["A", "B 1"]
+
+
+def test_string_value_follows_the_literals_before_the_next_field() -> None:
+    # firmware probe tests/firmware/writing/write_forms
+    assert write_lines(parse_format('"[",F6.2,"]"'), ["AB", D(1), "CD"]) == ["[AB  1.00]", "[CD"]
+    assert write_lines(parse_format('"[",F6.2,"]"'), [D(1), "XY", D(2)]) == ["[  1.00]", "[XY  2.00]"]
 
 
 def test_label_text_is_the_write_record() -> None:

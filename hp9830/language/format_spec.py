@@ -117,12 +117,12 @@ def _parse_item(scan: _Scanner) -> list[FormatItem]:
     count = scan.integer()
     repeat = 1 if count is None else count
     if repeat < 1:
-        raise BasicError(IMPROPER_FORMAT)
+        raise BasicError(MISSING_INTEGER)   # 0F5.1, 0X (probe entry/ee_random2)
     ch = scan.take()
     if ch in ("F", "E"):
         width = scan.integer()
-        if width is None:
-            raise BasicError(MISSING_INTEGER)
+        if width is None or width < 1:
+            raise BasicError(MISSING_INTEGER)   # F.2, F0.0, E0.0
         if scan.take() != ".":
             raise BasicError(IMPROPER_FORMAT)
         decimals = scan.integer()

@@ -37,7 +37,7 @@ def expr(node) -> str:
     if isinstance(node, ast.Call):
         return node.func + expr(node.arg)
     if isinstance(node, ast.FnCall):
-        return f"FN{node.letter}({expr(node.arg)})"
+        return f"FN{node.letter}{expr(node.arg)}"
     if isinstance(node, ast.Det):
         return f"DET({node.matrix})"
     if isinstance(node, ast.StrLen):

@@ -155,7 +155,7 @@ class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, Expre
 
     def dim_numeric(self, name, *bounds):
         if len(str(name)) > 1:
-            raise BasicError(5)
+            raise BasicError(14)    # DIM A1[2]: the simple name A1, then no comma
         values = tuple(_int(b) for b in bounds)
         if any(not 1 <= b <= self.MAX_ARRAY_BOUND for b in values):
             raise BasicError(4)

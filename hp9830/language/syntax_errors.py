@@ -24,6 +24,7 @@ _CONSTANT = re.compile(r"(\d+\.?\d*|\.\d+)(E[+-]?\d+)?")
 OPERAND_START = {"NUMBER", "NAME", "PI", "FUNC", "RND", "FN", "DET", "LEN", "POS", "VAL",
                  "ADDOP", "NOT", "STRING", "STRNAME", "SIGNED_NUMBER"}
 LIST_STATEMENTS = {"PRINT", "DISP", "LABEL"}
+_LET_FUNCTION = re.compile(r"(SIN|COS|TAN|ATN|EXP|LOG|LGT|SQR|ABS|INT|SGN|RND|FN[A-Z]?)[^A-Z0-9(]")
 
 
 def _expected(err: UnexpectedInput) -> set[str]:
@@ -89,13 +90,24 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         return 19
     if _string_operand(text, pos):
         return 18                   # a string where a number belongs: PRINT "A"+B$, AND A$=
+    if re.match(r'(LET)?[A-Z][0-9]?(\[[^]]*\])?="', text) and pos > text.index('"'):
+        return 6                    # X="A"-1: a quoted string is no numeric operand
+    if text[:pos].endswith("FN") and not text[pos:pos + 1].isalpha():
+        return 21                   # PRINT FN(1): no function letter
+    if keyword in LIST_STATEMENTS and 0 < pos < len(text) and text[pos - 1] == '"' \
+            and text[:pos].count('"') % 2 == 0 and text[pos] not in ",;":
+        # after a quoted string an item may follow with no separator, so what stands
+        # there is read as an expression: PRINT "A"="A" ERROR 6 (probe entry/ee_random1)
+        return 6
     if (keyword in LIST_STATEMENTS or text.startswith("MATPRINT")) and 0 < pos < len(text) \
             and before is None:
         # a whole list, then more: a separator where no item follows is 6, anything else
         # is the missing separator (PRINT 1 PRINT, PRINT A$+B$: ERROR 8)
         return 6 if text[pos] in ",;" else 8
-    if keyword in ("WRITE", "OUTPUT") and 0 < pos < len(text) and before is None and text[pos] in ",;":
-        return 6                    # WRITE (15,900);  WRITE (15,900)X;; : no item after it
+    if keyword in ("WRITE", "OUTPUT") and 0 < pos < len(text) and before is None:
+        return 6                    # WRITE (15,900);  WRITE (15,900)X;;  WRITE (15,10)A B
+    if keyword in ("WRITE", "OUTPUT") and {"INT", "STAR"} <= expected:
+        return 4                    # WRITE (15,)  WRITE (15,X)A: no FORMAT line number
     if keyword is None:
         target = IMPLIED_TARGET.match(text)
         if target is None or pos <= target.end():
@@ -104,10 +116,17 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         return 5
     if keyword in ("DIM", "COM") and (pos == len(keyword) or text[pos - 1] == ","):
         return 26                   # DIM, COM 5, COM A,: no variable where one belongs
+    if keyword in ("DIM", "COM"):
+        if "INT" in expected:
+            return 4                # DIM A[, DIM A[], DIM A[-1], DIM A[N]: no bound
+        if before is None:
+            return 14               # DIM A[2];B[3], DIM A[2]B[3]: no comma after an item
     code = _statement_error(keyword, text, pos, expected, before)
     if code:
         return code
     if keyword == "DEF":
+        if before is None and pos > 5:
+            return 7                # DEF FNF(X)=X, : characters after a whole statement
         return _def_error(text, pos, expected)
     if keyword == "TRANSFER":
         return _transfer_error(text[len(keyword):])
@@ -125,6 +144,14 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         return 26
     if keyword == "IF" and "INT" in expected:
         return 4
+    if keyword == "LET":
+        # LET reads an operand, then wants it to be a variable: a function wanting its
+        # argument where '=' stands is 6 (LET SIN=1, LET RND=1, LET FNA=1), a whole
+        # operand that is no variable 31 (LET PI=3, LET 1=A) (probe entry/ee_random1)
+        if _LET_FUNCTION.match(text, 3):
+            return 6
+        if re.match(r"PI|[0-9.]", text[3:]):
+            return 31
     if keyword == "LET" and "EQUAL" in expected and pos > 3:
         return 31
     if re.search(r"FN[A-Z]$", text[:pos]):
@@ -192,6 +219,8 @@ def _statement_error(keyword: str | None, text: str, pos: int, expected: set[str
         return 24                   # IF X=1 GOTO 100
     if keyword == "NEXT" and pos == len(keyword):
         return 27                   # NEXT, NEXT 5: no simple variable
+    if keyword == "NEXT" and re.match(r"NEXT[A-Z][0-9]?$", text[:pos]) and at in "([":
+        return 27                   # NEXT I(1): an array element is no simple variable
     if keyword == "NEXT" and pos == len(keyword) + 1 and at == "$":
         return 18                   # NEXT A$
     if keyword == "FOR":
@@ -221,8 +250,8 @@ def _tab_error(text: str, keyword: str | None, pos: int) -> int:
     (X=TAB(3), PRINT 1+TAB 3, IF TAB 3 THEN 10), and a string after it ERROR 18."""
     for m in re.finditer("TAB", text):
         i = m.start()
-        if i > pos or text[:i].count('"') % 2:
-            continue
+        if i > pos or i < len(keyword or "") or text[:i].count('"') % 2:
+            continue                # not inside the keyword (PRINTABS-1 is PRINT ABS-1)
         if keyword not in LIST_STATEMENTS | {"WRITE", "OUTPUT"} or not _TAB_ITEM_START.match(text[:i]):
             # right after an item it is a second item without a separator (PRINT 1 TAB 3)
             list_item_end = keyword in LIST_STATEMENTS and (text[i - 1].isalnum() or text[i - 1] in ")]")

@@ -35,10 +35,20 @@ def subscripted(node) -> Iterator[tuple[str, int]]:
 
 
 def dimension_conflict(lines: Iterable[ast.Line]) -> BasicError | None:
-    """ERROR 37 in the first line that uses an array with other subscripts than before."""
+    """ERROR 37 in the first line that uses an array with other subscripts than before;
+    ERROR 35 (array doubly defined) in the second DIM or COM line of an array
+    (``DIM A[1]`` then ``DIM A[2]``: firmware probe tests/firmware/entry/ee_random2)."""
     seen: dict[str, int] = {}
+    declared: set[str] = set()
     for line in lines:
-        for name, count in subscripted(line.statement):
+        statement = line.statement
+        if isinstance(statement, ast.Dim):
+            for item in statement.items:
+                if item.bounds and not item.name.endswith("$"):
+                    if item.name in declared:
+                        return BasicError(35, line.number)
+                    declared.add(item.name)
+        for name, count in subscripted(statement):
             if seen.setdefault(name, count) != count:
                 return BasicError(37, line.number)
     return None

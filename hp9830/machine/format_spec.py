@@ -9,11 +9,9 @@ from __future__ import annotations
 from decimal import Decimal
 
 from ..language.format_spec import FormatItem, FormatSpec, Literal, NewLine, NumericField
-from .errors import BasicError
-from .formatting import QUANTIZE, e_body
+from .formatting import QUANTIZE, e_body, format_number
 from ..numbers import TRUNCATE
 
-INVALID_FORMAT = 84   # run time: a numeric item and a FORMAT with no numeric field
 
 
 def format_field(field: NumericField, value: Decimal) -> str:
@@ -24,13 +22,13 @@ def format_field(field: NumericField, value: Decimal) -> str:
     if the fixed form does not fit but the E form with the same decimals does,
     the E form; otherwise the field is filled with '$'.  E: sign position,
     mantissa with ``decimals`` decimals, E, sign, two digits; '$' if too wide.
-    B (meaning not established on the machine): the character whose code is
-    the value's integer part modulo 256.
+    B: the character whose code is the value rounded to an integer, modulo 256
+    (66.7 sends C, 321 and -191 send A: firmware probe tests/firmware/writing/write_forms).
     """
     value = TRUNCATE.plus(Decimal(value))
     sign = "-" if value < 0 else " "
     if field.kind == "B":
-        return chr(int(value) % 256)
+        return chr(int(QUANTIZE.quantize(value, Decimal(1))) % 256)
     if field.decimals + 2 > field.width:        # not even "0." and the decimals fit
         return "$" * field.width
     candidates = [sign + e_body(abs(value), field.decimals)]
@@ -39,11 +37,12 @@ def format_field(field: NumericField, value: Decimal) -> str:
         candidates.insert(0, sign + format(fixed, "f"))
     for text in candidates:
         if len(text) <= field.width:
-            if field.kind == "E" and _mantissa_carries(abs(value), field.decimals):
+            if text is candidates[-1] and _mantissa_carries(abs(value), field.decimals):
                 # the rounding carries into a new digit (9.99995 -> 1.0000E+01): the
                 # firmware sends the field's leading blanks twice, so the field is wider
                 # by them (E12.4 gives 13 characters, E13.4 15, E11.4 11; firmware probe
-                # tests/firmware/writing/write_e_carry)
+                # tests/firmware/writing/write_e_carry); so does an F field that fell
+                # back to the E form (999999999.995 in F12.2: 15 characters, write_forms)
                 return " " * (field.width - len(text)) + text.rjust(field.width)
             return text.rjust(field.width)
     return "$" * field.width
@@ -69,23 +68,40 @@ def write_lines(
     way are emitted; '/' ends a line.  After the last value the scan goes on
     emitting literals up to the next numeric field or the end of the FORMAT.
     A list longer than the FORMAT ends the line and uses the FORMAT again from
-    its start.  A string value is copied where the scan stands and uses no
-    field.  ``pending`` is text an earlier ``WRITE ...;`` left on the line.
-    The last element returned is the current line: print it, or, when the
-    WRITE ends with ';', keep it and pass it back as ``pending`` next time.
-    A numeric value with a FORMAT that has no numeric field raises
-    ``BasicError(84)``.
+    its start.  A string value is copied once the literals up to the next
+    field are sent, and uses no field.  ``pending`` is text an earlier
+    ``WRITE ...;`` left on the line.  The last element returned is the current
+    line: print it, or, when the WRITE ends with ';', keep it and pass it back
+    as ``pending`` next time.  A FORMAT with no numeric field sends its literals
+    once, then the values as they stand.
     """
     lines: list[str] = []
     line = pending
     pos = 0
     items = spec.items
     for value in values:
+        if not spec.has_field:
+            # no numeric field: the literals are sent once, then each value as it
+            # stands, a number in the STANDARD form (FORMAT "A",/,"B" and WRITE 1:
+            # "A" and "B 1"; firmware probe tests/firmware/writing/write_forms)
+            while pos < len(items):
+                line = _apply(items[pos], line, lines)
+                pos += 1
+            line += value if isinstance(value, str) else format_number(value)
+            continue
         if isinstance(value, str):
+            # the literals up to the next field are sent, then the string, which uses
+            # no field (FORMAT "[",F6.2,"]" and "AB",1,"CD": [AB  1.00] and [CD)
+            while True:
+                if pos == len(items):
+                    lines.append(line)
+                    line, pos = "", 0
+                if isinstance(items[pos], NumericField):
+                    break
+                line = _apply(items[pos], line, lines)
+                pos += 1
             line += value
             continue
-        if not spec.has_field:
-            raise BasicError(INVALID_FORMAT)
         while True:
             if pos == len(items):
                 lines.append(line)

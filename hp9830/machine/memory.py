@@ -239,6 +239,9 @@ def line_words(listed_line: str, stored: bool = False) -> int:
             if (stored and text == "(" and k >= 2 and tokens[k - 1][0] == "str"
                     and tokens[k - 2] == ("op", "FC")):
                 words += 1                  # FC"NAME"(x): an empty word closes the name
+            if (stored and k >= 1 and tokens[k - 1][0] == "str" and first in ("PRINT", "DISP")
+                    and text in _AFTER_STRING_SEPARATED):
+                words += 1                  # PRINT "A"SPA 3, "A"-1: an empty separator word
             # the value of RETURN and the selector of GOTO/GOSUB ... OF, and a string
             # compared in IF, take a word of their own
             unpacked = first in _UNPACKED_VALUE and not (stored and first == "RETURN")
@@ -279,6 +282,9 @@ def program_words(listing_lines: Iterable[str]) -> int:
 #: per-line probe pins, rather than by the stored-form encoder: the plug-in ROMs' words,
 #: RES, and the computed GOTO/GOSUB (OF)
 _MODEL_COUNTED = set(ROM_KEYWORDS) | {"RES", "OF", "MAT"}
+#: items that, juxtaposed to a quoted string, are stored behind an empty separator word
+#: (firmware probe tests/firmware/entry/words_after_string; ``program_encoding``)
+_AFTER_STRING_SEPARATED = {"+", "-", "(", "NOT", "SPA"}
 
 
 def _stored_line_words(listed: str, typed: str = "") -> int:

@@ -155,6 +155,15 @@ class _Encoder:
             kind, text = tokens[i]
             nxt = tokens[i + 1] if i + 1 < len(tokens) else ("", "")
             unary_place = prev is None or prev[0] in ("kw",) or (prev[0] == "op" and prev[1] not in (")", "]"))
+            # an item juxtaposed to a quoted string that begins with an operator (a sign,
+            # NOT, '(') is stored behind an empty separator word, its sign a unary one:
+            # PRINT "A"-1 takes the words of PRINT "A";-1, "A"-(1) those of "A";-(1)
+            # (firmware probe tests/firmware/entry/words_after_string)
+            if prev is not None and prev[0] == "str" and self.keyword in ("PRINT", "DISP") \
+                    and ((kind == "op" and text in "+-(") or (kind, text) == ("kw", "NOT")):
+                self.flush()
+                self.words.append(word(NONE))
+                unary_place = True
             if kind == "num":
                 form = self.number_form()
                 if form in (INTEGER, LINE_NUMBER):
