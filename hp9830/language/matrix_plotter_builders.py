@@ -20,6 +20,8 @@ class MatrixStatements(Transformer):
         return ast.MatRead(tuple(refs))
 
     def mat_print(self, _mat, _print, *items):
+        if any(sep == "" for _name, sep in items[:-1]):
+            raise BasicError(8)     # MAT PRINT A B: no separator between two matrices
         return ast.MatPrint(tuple(items))
 
     def mat_print_item(self, name, sep=None):

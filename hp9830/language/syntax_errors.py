@@ -134,6 +134,10 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         code = _mat_error(text, pos, expected)
         if code:
             return code
+    if expected == {"STRNAME"}:
+        return 71                   # LEN("ABC"), POS("AB","B"), LEN(): no string variable
+    if keyword == "IF" and expected == {"STRING", "STRNAME"}:
+        return 70                   # IF A$=B THEN 100: no string to compare with
     if keyword == "IF" and re.match(r"IF[A-Z]\$(\[[^]]*\])?$", text[:pos]) and text[pos:pos + 4] == "THEN":
         return 70                        # a string where IF needs a relation
     if keyword == "ENTER" and text.startswith("FOR", pos):
@@ -266,6 +270,11 @@ def _mat_error(text: str, pos: int, expected: set[str]) -> int | None:
     function or '(k)' is 15; an operator MAT has no form for is 31."""
     if "EQUAL" in expected and re.match(r"MAT[A-Z][0-9]?$", text[:pos]):
         return 30
+    if "NAME" in expected and not expected & {"NUMBER", "LPAR"}:
+        return 26                   # MAT A=B+, MAT PRINT, MAT 3=A: no matrix name
+    if "STAR" in expected or (re.match(r"MAT[A-Z]=", text) and pos < len(text)
+                              and text[pos] in "([" and re.match(r"MAT[A-Z]=[A-Z]$", text[:pos])):
+        return 31                   # MAT A=(2), MAT A=(2)B, MAT A=B(1)
     if re.match(r"MAT[A-Z]=$", text[:pos]):
         return 15
     if re.match(r"MAT[A-Z]=[A-Z]$", text[:pos]) and text[pos:pos + 1] in "/^\u2191":

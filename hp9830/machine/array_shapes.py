@@ -24,6 +24,11 @@ def subscripted(node) -> Iterator[tuple[str, int]]:
     elif isinstance(node, ast.DimItem):
         if node.bounds and not node.name.endswith("$"):
             yield node.name, len(node.bounds)
+    elif isinstance(node, ast.MatAssign) and node.dims:
+        # MAT A=IDN[3,3] after PLOT A[1]: ERROR 37 (firmware probe entry/ee_random3)
+        yield node.target, len(node.dims)
+        for sub in node.dims:
+            yield from subscripted(sub)
     elif isinstance(node, (tuple, list)):
         for item in node:
             yield from subscripted(item)

@@ -18,8 +18,10 @@ from .formatting import PrintLayout, format_number
 PRINTER_SELECT_CODE = 15
 #: TAB(n) from this value on moves nowhere (firmware probe tab_separators)
 TAB_LIMIT = 32768
-#: characters of a DISP line kept (the display shows the first 32)
-DISP_BUFFER = 80
+#: a DISP line is laid out as a printer line, 72 columns (an item past them starts a new
+#: line, firmware probe tests/firmware/display/disp_layout_random); the display shows the
+#: first 32 characters
+DISP_BUFFER = 72
 
 #: PRINT items of the plug-in ROMs (SPA, LIN, WBYTE): ``f(layout, value)`` acts on the line
 #: being built (``hp9830.roms.extended_io`` fills it)

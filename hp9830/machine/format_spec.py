@@ -23,12 +23,14 @@ def format_field(field: NumericField, value: Decimal) -> str:
     the E form; otherwise the field is filled with '$'.  E: sign position,
     mantissa with ``decimals`` decimals, E, sign, two digits; '$' if too wide.
     B: the character whose code is the value rounded to an integer, modulo 256
-    (66.7 sends C, 321 and -191 send A: firmware probe tests/firmware/writing/write_forms).
+    (66.7 sends C, 321 and -191 send A: firmware probe tests/firmware/writing/write_forms);
+    a value beyond a 16-bit integer (60337, -5.8E4, 5E6) sends code 0 (write_forms_random).
     """
     value = TRUNCATE.plus(Decimal(value))
     sign = "-" if value < 0 else " "
     if field.kind == "B":
-        return chr(int(QUANTIZE.quantize(value, Decimal(1))) % 256)
+        code = int(QUANTIZE.quantize(value, Decimal(1)))
+        return chr(code % 256 if -32768 <= code <= 32767 else 0)
     if field.decimals + 2 > field.width:        # not even "0." and the decimals fit
         return "$" * field.width
     candidates = [sign + e_body(abs(value), field.decimals)]
