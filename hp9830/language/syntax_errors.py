@@ -87,6 +87,8 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
     if _STRING_FUNCTION_OPEN.search(text[:pos]):
         return 71                   # firmware probe control/string_rules (str_entry)
     if _STRING_SECOND.search(text[:pos]):
+        if keyword == "IF" and text[pos:pos + 1].isalpha():
+            return 70               # IF A$=B THEN 100: a numeric variable (probe entry/ee_random3)
         return 19
     if _string_operand(text, pos):
         return 18                   # a string where a number belongs: PRINT "A"+B$, AND A$=
@@ -134,10 +136,6 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         code = _mat_error(text, pos, expected)
         if code:
             return code
-    if expected == {"STRNAME"}:
-        return 71                   # LEN("ABC"), POS("AB","B"), LEN(): no string variable
-    if keyword == "IF" and expected == {"STRING", "STRNAME"}:
-        return 70                   # IF A$=B THEN 100: no string to compare with
     if keyword == "IF" and re.match(r"IF[A-Z]\$(\[[^]]*\])?$", text[:pos]) and text[pos:pos + 4] == "THEN":
         return 70                        # a string where IF needs a relation
     if keyword == "ENTER" and text.startswith("FOR", pos):
