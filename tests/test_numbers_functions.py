@@ -130,6 +130,20 @@ def test_recoverable_errors() -> None:
     assert zero.value.code == 102
 
 
+def test_errors_inside_the_functions() -> None:
+    """Firmware probes ``numbers2``: the power with a negative
+    whole exponent inverts the substitute of an out-of-range product (10↑-100 shows ERROR
+    100, then ERROR 101, and is 0); TAN at a pole keeps its sign; ATN's reciprocal of a
+    huge argument is not range-checked."""
+    with pytest.raises(F.Recoverable) as both:
+        F.power(Decimal(10), Decimal(-100))
+    assert (both.value.earlier, both.value.code, both.value.value) == ((100,), 101, 0)
+    assert F.tan(Decimal(-90), "DEG") == Decimal("-9.99999999999E99")
+    assert F.tan(Decimal(270), "DEG") == Decimal("9.99999999999E99")
+    assert F.atn(Decimal("9.99999999999E99"), "RAD") == Decimal("1.5707963268")
+    assert F.atn(Decimal("-9.99999999999E99"), "GRAD") == Decimal("-100")
+
+
 exponents = st.integers(min_value=-49, max_value=49)
 
 

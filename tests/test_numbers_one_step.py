@@ -13,7 +13,7 @@ from decimal import Decimal
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hp9830.numbers.arithmetic import (_out_of_range, _quotient, add, aligned_sum, compare, div, mul,
+from hp9830.numbers.arithmetic import (_out_of_range, unranged_quotient as _quotient, add, aligned_sum, compare, div, mul,
                                       scaled_product)
 from hp9830.numbers.errors import Recoverable
 

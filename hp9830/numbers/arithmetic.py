@@ -170,14 +170,15 @@ def div(a: Decimal, b: Decimal) -> Decimal:
     q = _cut_divide(a, b)
     e = q.adjusted()
     if not -98 <= e <= 98:
-        return _out_of_range(_quotient(a, b))
+        return _out_of_range(unranged_quotient(a, b))
     if e < a.adjusted() - b.adjusted() and _EXACT.multiply(q, b) == a:
         return q.quantize(QUANTUM[e - 10], ROUND_DOWN)
     return q
 
 
-def _quotient(a: Decimal, b: Decimal) -> Decimal:
-    """a / b (both non-zero) the general way: 13 quotient digits, 12 kept, no range check."""
+def unranged_quotient(a: Decimal, b: Decimal) -> Decimal:
+    """a / b (both non-zero) the general way: 13 quotient digits, 12 kept, no range check
+    (the function routines' own quotients, whose results come back into the range)."""
     q = a / b
     e = q.adjusted()
     q = q.quantize(QUANTUM[e - 11], ROUND_DOWN)

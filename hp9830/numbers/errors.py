@@ -29,7 +29,10 @@ class BasicError(Exception):
 class Recoverable(Exception):
     """A recoverable error: the statement goes on with ``value``, then the machine halts."""
 
-    def __init__(self, code: int, value: Decimal) -> None:
+    def __init__(self, code: int, value: Decimal, earlier: tuple[int, ...] = ()) -> None:
         super().__init__(code, value)
         self.code = code
         self.value = value
+        #: errors the same operation met before this one (shown on the way, as the
+        #: earlier errors of a statement are)
+        self.earlier = earlier

@@ -24,7 +24,8 @@ def huge(negative: bool) -> Decimal:
 
 def power(a: Decimal, b: Decimal) -> Decimal:
     """A↑B: repeated products for a whole B, 0 < |B| < 32768 (the reciprocal of the product
-    for a negative B), else EXP(B*LOG(ABS(A)))."""
+    for a negative B, of its substitute value when the product is out of range), else
+    EXP(B*LOG(ABS(A)))."""
     if a == 0:
         if b == 0:
             raise BasicError(53)
@@ -35,8 +36,18 @@ def power(a: Decimal, b: Decimal) -> Decimal:
     if a < 0 and not integral:
         raise BasicError(54)
     if integral and 1 <= abs(b) <= logarithms.POWER_BY_PRODUCTS:
-        product = ranged(logarithms.whole_power(a, int(abs(b))))
-        return product if b > 0 else ranged(div(ONE, product))
+        if b > 0:
+            return ranged(logarithms.whole_power(a, int(b)))
+        try:
+            product = ranged(logarithms.whole_power(a, int(-b)))
+        except Recoverable as first:
+            # the product's error shows and its substitute is inverted: 10↑(-100) is
+            # ERROR 100, then ERROR 101 and 0 (firmware probe numbers2/e_rec)
+            try:
+                return ranged(div(ONE, first.value))
+            except Recoverable as second:
+                raise Recoverable(second.code, second.value, (first.code,)) from None
+        return ranged(div(ONE, product))
     negative = a < 0 and integral and int(b) % 2 == 1
     try:
         result = exp(mul(b, logarithms.natural_log(abs(a))))

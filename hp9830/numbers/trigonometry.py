@@ -17,7 +17,8 @@ and a vector rotation in 12-digit registers.
   tan b = y / x with the machine's quotient; an angle below 1E-6 is its own tangent.
 * **Results.**  TAN is that ratio (or its reciprocal) with the quadrant's sign; SIN is
   t / SQR(t*t + 1) with the machine's operations (clipped to +-1); COS(x) is SIN(x + 1.5707963268) with x in
-  radians; TAN at a pole gives 9.99999999999E99.
+  radians; TAN at a pole gives 9.99999999999E99 with the sign the quadrant gives
+  (TAN(90) and TAN(270) in DEG are positive, TAN(-90) negative), and no error.
 * **ATN** runs the rotation the other way (vectoring): from x = 1 and y = the argument
   (its reciprocal above 1, the result then taken from the quarter turn), y loses x as
   long as it stays non-negative while x gains y/10^2j, for twelve steps from the argument's
@@ -28,7 +29,7 @@ from __future__ import annotations
 
 from decimal import Decimal
 
-from .arithmetic import add, div, mul, sub
+from .arithmetic import add, div, mul, sub, unranged_quotient
 from .registers import FULL, UNIT, parts, value
 from .roots import square_root
 from .value import HUGE, ONE, ZERO
@@ -129,8 +130,8 @@ def _circular(x: Decimal, unit: str, tangent: bool) -> Decimal:
     if not b:
         if sine_form:
             return ZERO
-        if tangent:
-            return HUGE
+        if tangent:                   # a pole: the largest number, with the sign
+            return -HUGE if negative else HUGE
         return -ONE if negative else ONE
     t = _ratio(b, sine_form)
     if negative:
@@ -197,7 +198,9 @@ def arctangent(x: Decimal, unit: str) -> Decimal:
     if not x:
         return ZERO
     t = -x if x < 0 else x
-    theta = sub(QUARTER, _vectoring(div(ONE, t))) if t > 1 else _vectoring(t)
+    # the reciprocal of a large argument is not range-checked: ATN(9.99999999999E99) is
+    # the quarter turn, no underflow
+    theta = sub(QUARTER, _vectoring(unranged_quotient(ONE, t))) if t > 1 else _vectoring(t)
     if unit in FROM_RADIANS:
         theta = mul(theta, FROM_RADIANS[unit])
     return -theta if x < 0 else theta

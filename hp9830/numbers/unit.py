@@ -71,6 +71,8 @@ class ArithmeticUnit:
         try:
             return functions.power(a, b)
         except Recoverable as r:
+            for code in r.earlier:
+                self.recover(code, r.value)
             return self.recover(r.code, r.value)
 
     # -- mainframe functions -----------------------------------------------------
