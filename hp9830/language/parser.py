@@ -52,6 +52,16 @@ class Program:
     entry_errors: list[EntryError] = field(default_factory=list)
     #: lines SECURE has made unlistable (LIST shows their number and ``*``)
     secured: set[int] = field(default_factory=set)
+    #: the common area's layout: the items of the COM line typed into the empty memory
+    #: (the area is laid out then; LOAD and RUN keep it, SCRATCH empties it)
+    common_area: list[ast.DimItem] = field(default_factory=list)
+
+    def store(self, line: ast.Line) -> None:
+        """Store a typed line; a COM line into the empty memory lays out the common area."""
+        st = line.statement
+        if not self.lines and isinstance(st, ast.Dim) and st.keyword == "COM":
+            self.common_area = list(st.items)
+        self.lines[line.number] = line
 
     def ordered(self) -> list[ast.Line]:
         return [self.lines[n] for n in sorted(self.lines)]
@@ -91,7 +101,7 @@ def enter_line(program: Program, raw: str) -> None:
         return
     if isinstance(statement, ast.Command):
         return                      # executed when typed (see machine/commands), never stored
-    program.lines[typed.number] = ast.Line(typed.number, statement, typed.text)
+    program.store(ast.Line(typed.number, statement, typed.text))
 
 
 #: a COM line typed while any line is stored (firmware probe tests/firmware/entry/com_rules)

@@ -68,7 +68,7 @@ class Commands:
         if statement is None:
             self.program.lines.pop(typed.number, None)
             return False
-        self.program.lines[typed.number] = ast.Line(typed.number, statement, typed.text)
+        self.program.store(ast.Line(typed.number, statement, typed.text))
         self.trace_range = None             # a changed program is no longer traced
         return True
 
@@ -157,6 +157,7 @@ class Commands:
     def scratch(self) -> None:
         self.common.clear()
         self.common_names = []
+        self.program.common_area = []
         self.program.lines.clear()
         self.lines = []
         self.ops = []

@@ -9,10 +9,12 @@ any line that is not a COM line is ERROR 33 in the COM line, before anything run
 """
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 
 from ..language import ast
 from .errors import BasicError
+from .memory import stored_variable_words
 
 COM_NOT_FIRST = 33
 
@@ -33,14 +35,17 @@ def com_out_of_place(lines: Iterable[ast.Line]) -> BasicError | None:
     return None
 
 
-# -- the common area: COM values kept by position from one program to the next ----------------
-# The variables a COM line names live in a common area that RUN and LOAD leave in place
-# (firmware probe tests/tape/com: a main program's ``COM A,B`` with A=7, B=8; LOAD 0 of a
-# program with ``COM A,B`` prints 7 8 when RUN, and again after RUN; ``COM B,A`` takes B
-# from the first place and A from the second; ``COM A`` alone leaves the second place as
-# it was; a program without COM has no A (ERROR 40) and leaves the area as it was; a COM
-# item of another kind than the value in its place, ``COM A[3],B$[4]`` over two simple
-# variables, is ERROR 34 in the COM line, before anything runs, and the area stays).
+# -- the common area: COM values kept by place from one program to the next ----------------
+# The COM line typed into the empty memory lays out a common area (``Program.common_area``)
+# that RUN, LOAD and other programs leave in place; SCRATCH empties it.  A program's COM
+# items take the values of the area's places in order (firmware probes tests/tape/com:
+# after a main program's ``COM A,B`` with A=7, B=8, LOAD 0 of a program with ``COM A,B``
+# prints 7 8 when RUN, and again after RUN; ``COM B,A`` takes B from the first place and A
+# from the second; ``COM A`` alone leaves the second place as it was; a program without COM
+# has no A (ERROR 40) and leaves the area alone).  A program whose COM items take more words
+# than the area holds is ERROR 34 in the COM line when RUN prepares it, and the area stays
+# (``COM A[3],B$[4]`` over two simple variables; ``A[4]`` or ``B$[5]`` over ``A[3],B$[4],C``;
+# any COM of a program loaded after SCRATCH); a COM string is empty when the run starts.
 COM_MISMATCH = 34
 
 
@@ -51,11 +56,23 @@ def com_items(lines: Iterable[ast.Line]) -> list[tuple[int, ast.DimItem]]:
 
 
 def _kind(item: ast.DimItem) -> tuple:
+    """The family of an item and the number of its cells (an array's shape aside)."""
     if item.name.endswith("$"):
-        return ("string", tuple(item.bounds))
+        return ("string", item.bounds[0])
     if item.bounds:
-        return ("array", tuple(item.bounds))
-    return ("simple",)
+        return ("array", math.prod(item.bounds))
+    return ("simple", 1)
+
+
+def item_words(item: ast.DimItem) -> int:
+    """What a COM item takes in memory (a simple variable 6, an array 4 + 4 a cell, a
+    string 3 + 1 for two characters: ``memory.stored_variable_words``)."""
+    family, cells = _kind(item)
+    if family == "simple":
+        return stored_variable_words(1)
+    if family == "array":
+        return stored_variable_words(0, [cells])
+    return stored_variable_words(0, (), [cells])
 
 
 def keep_common(machine) -> None:
@@ -64,44 +81,43 @@ def keep_common(machine) -> None:
     for place, (name, kind) in enumerate(machine.common_names):
         if kind[0] == "simple":
             value = machine.scalars.get(name)
-        elif kind[0] == "string":
-            var = machine.strings.get(name)
-            value = None if var is None else var.value
-        else:
+        elif kind[0] == "array":
             var = machine.arrays.get(name)
-            value = None if var is None else (var.work_rows, var.work_cols, list(var.cells))
+            value = None if var is None else list(var.cells)
+        else:
+            value = None
         if place < len(machine.common):
             machine.common[place] = (kind, value)
     machine.common_names = []
 
 
 def check_common(machine, lines: Iterable[ast.Line]) -> BasicError | None:
-    """ERROR 34 in the first COM line whose item is of another kind than its place holds."""
-    for place, (number, item) in enumerate(com_items(lines)):
-        if place < len(machine.common) and machine.common[place][0] != _kind(item):
+    """ERROR 34 in the COM line whose items run past the words of the common area."""
+    room = sum(item_words(item) for item in machine.program.common_area)
+    used = 0
+    for number, item in com_items(lines):
+        used += item_words(item)
+        if used > room:
             return BasicError(COM_MISMATCH, number)
     return None
 
 
 def bind_common(machine, lines: Iterable[ast.Line]) -> None:
-    """RUN: the COM variables take the values of their places (a new place is added, with
-    no value); the variables were declared already."""
+    """RUN: the COM variables take the values of their places (a value of another family
+    or size is not taken; a new place is added, with no value); the variables were
+    declared already."""
     names = []
     for place, (_number, item) in enumerate(com_items(lines)):
         kind = _kind(item)
         if place >= len(machine.common):
             machine.common.append((kind, None))
-        value = machine.common[place][1]
+        held, value = machine.common[place]
         names.append((item.name, kind))
-        if value is None:
+        if value is None or held != kind:
             continue
         if kind[0] == "simple":
             machine.scalars[item.name] = value
             machine.unset_scalars.discard(item.name)
-        elif kind[0] == "string":
-            machine.strings[item.name].value = value
-        else:
-            var = machine.arrays[item.name]
-            var.work_rows, var.work_cols, cells = value
-            var.cells[:] = cells
+        elif kind[0] == "array":
+            machine.arrays[item.name].cells[:] = value
     machine.common_names = names

@@ -1,0 +1,3 @@
+10 COM A[4],B$[4],C
+20 PRINT "Q1";A[1];C
+30 END

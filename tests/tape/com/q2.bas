@@ -1,0 +1,3 @@
+10 COM A[3],B$[5],C
+20 PRINT "Q2";B$;C
+30 END

@@ -1,0 +1,3 @@
+10 COM A[3,1],B$[4],C
+20 PRINT "Q3";C
+30 END

@@ -1,0 +1,4 @@
+10 COM X[3],Y$[4],Z,W
+20 PRINT "Q4";X[1];X[2];Y$;Z
+30 PRINT W
+40 END
