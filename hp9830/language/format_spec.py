@@ -6,6 +6,7 @@ lays values out through a spec is the machine's business (``machine/format_spec.
 """
 from __future__ import annotations
 
+import re
 from typing import Union
 
 from .nodes import dataclass
@@ -15,9 +16,10 @@ IMPROPER_FORMAT = 32  # improper FORMAT specification (entry)
 MISSING_INTEGER = 4
 MISSING_COMMA = 14
 NO_CLOSING_QUOTE = 20
-#: the largest repeat count, width or decimal count accepted (not established on the
-#: machine: the firmware's counts are taken as one byte, so 255, and a larger one is ERROR 4)
-MAX_FORMAT_INTEGER = 255
+#: the largest repeat count, width or decimal count accepted: F1000.2, 999X, 300F5.1 and
+#: F5.999 are taken, F32767.2, 32767X, 32768F5.1 ERROR 4 (firmware probe
+#: tests/firmware/entry/ee_format_limits)
+MAX_FORMAT_INTEGER = 9999
 
 
 @dataclass(frozen=True)
@@ -109,8 +111,15 @@ def parse_format(text: str) -> FormatSpec:
             raise BasicError(MISSING_COMMA)
         if scan.peek() == "":
             raise BasicError(IMPROPER_FORMAT)
-    stored = "".join(scan.chars)
-    return FormatSpec(tuple(items), stored)
+    return FormatSpec(tuple(items), _stored_text("".join(scan.chars)))
+
+
+def _stored_text(text: str) -> str:
+    """The FORMAT as LIST shows it: its counts are stored as numbers, so leading zeros
+    go (``F01.0`` lists as ``F1.0``, ``001X`` as ``1X``: probe entry/ee_format_limits)."""
+    parts = text.split('"')
+    parts[0::2] = [re.sub(r"\d+", lambda m: str(int(m.group())), part) for part in parts[0::2]]
+    return '"'.join(parts)
 
 
 def _parse_item(scan: _Scanner) -> list[FormatItem]:

@@ -120,8 +120,8 @@ class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, Expre
         return self.print_list(*parts)
 
     def format_stmt(self, _, text=None):
-        source = str(text) if text is not None else ""
-        return ast.Format(source, parse_format(source))
+        spec = parse_format(str(text) if text is not None else "")
+        return ast.Format(spec.text, spec)
 
     # -- input and data -------------------------------------------------------------
     def input_stmt(self, _, targets):
