@@ -174,10 +174,17 @@ def test_format_field_too_narrow_for_its_decimals_fills_with_dollars() -> None:
     assert result.exit_code == 0 and result.printer == "$$$$$$\n"
 
 
-@pytest.mark.parametrize("spec", ["F6.9999", "99999999X,F5.0", "300F5.1", "F999.2"])
-def test_format_integers_above_255_are_error_4_at_entry(spec: str) -> None:
+@pytest.mark.parametrize("spec", ["F32767.2", "99999999X,F5.0", "32768F5.1", "E5.40000"])
+def test_format_integers_too_large_are_error_4_at_entry(spec: str) -> None:
+    # firmware probe tests/firmware/entry/ee_limits
     result = hp9830.run(f"10 FORMAT {spec}\n20 END\n")
     assert result.entry_errors == ["ERROR 4 IN LINE 10"]
+
+
+@pytest.mark.parametrize("spec", ["300F5.1", "F999.2", "F1000.2", "999X", "F5.999"])
+def test_format_integers_above_255_are_taken(spec: str) -> None:
+    result = hp9830.run(f"10 FORMAT {spec}\n20 END\n")
+    assert result.entry_errors == []
 
 
 def test_redim_without_a_size_is_error_17_at_entry() -> None:

@@ -49,7 +49,7 @@ def dimension_conflict(lines: Iterable[ast.Line]) -> BasicError | None:
         statement = line.statement
         if isinstance(statement, ast.Dim):
             for item in statement.items:
-                if item.bounds:             # DIM A$[5] then DIM A$[6] too (dim35_a)
+                if item.bounds:             # DIM A$[5] then DIM A$[6] too (probe prerun/dim_twice_a)
                     if item.name in declared:
                         return BasicError(35, line.number)
                     declared.add(item.name)

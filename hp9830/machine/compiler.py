@@ -201,7 +201,18 @@ class Compiler:
         spec = self.format_spec(st.format_line)
         # a ',' or ';' after the last item leaves the printer's line open
         open_end = bool(st.items) and st.items[-1].separator in (",", ";")
-        return lambda: m.write(select(), spec(), [v() for v in values], open_end)
+        # through a FORMAT with no numeric field the list is PRINTed after its literals
+        # (firmware probe tests/firmware/writing/write_nofield)
+        items = self.print_items(st.items) if st.items else None
+
+        def write_formatted() -> None:
+            format_ = spec()
+            if items is not None and format_ is not None and not format_.has_field:
+                m.write_literals(select(), format_)
+                m.print_list(items)
+            else:
+                m.write(select(), format_, [v() for v in values], open_end)
+        return write_formatted
 
     def write_control(self, item: ast.PrintControl) -> Callable[[], str]:
         """WBYTE n (SPA n) in a WRITE list: the byte (the blanks) as text."""

@@ -167,6 +167,18 @@ class DeviceStatements:
         if open_end:
             self.print_layout.send(lines[-1])
 
+    def write_literals(self, select: Decimal, spec) -> None:
+        """WRITE (sc,n) through a FORMAT with no numeric field: its literals and '/' are
+        sent once, then the list is laid out as a PRINT list from a fresh display buffer,
+        so its zones count from where the literals end, in the current number format
+        (FORMAT 3X,"A",2X and "S","T","U": S in column 6, T in 21, U in 36; firmware probe
+        tests/firmware/writing/write_nofield)."""
+        self.write_select(select)
+        lines = write_lines(spec, [], pending=self.print_layout.take())
+        for line in lines[:-1]:
+            self.printer.print_line(line, echo=False)
+        self.print_layout.send(lines[-1])
+
     def end_open_print_line(self, keep_shown: bool = False) -> None:
         """The machine waits for the keyboard (INPUT, STOP, END, an error): a line the last
         PRINT left open (';' ',') is ended on the printer.  A line a DISP continued stays

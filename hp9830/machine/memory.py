@@ -284,7 +284,7 @@ def program_words(listing_lines: Iterable[str]) -> int:
 _MODEL_COUNTED = set(ROM_KEYWORDS) | {"RES", "OF", "MAT"}
 #: items that, juxtaposed to a quoted string, are stored behind an empty separator word
 #: (firmware probe tests/firmware/entry/words_after_string; ``program_encoding``)
-_AFTER_STRING_SEPARATED = {"+", "-", "(", "NOT", "SPA"}
+_AFTER_STRING_SEPARATED = {"+", "-", "(", "NOT", "SPA", "LIN"}
 
 
 def _stored_line_words(listed: str, typed: str = "") -> int:

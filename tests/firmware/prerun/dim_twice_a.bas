@@ -1,0 +1,5 @@
+10 DIM A$[5]
+20 PRINT "A"
+30 DIM A$[6]
+40 PRINT "B"
+50 END

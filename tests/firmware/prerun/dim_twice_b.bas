@@ -1,0 +1,4 @@
+10 COM C[2]
+20 PRINT "A"
+30 DIM C[3]
+40 END

@@ -1,0 +1,5 @@
+10 PRINT "A"
+20 X=F[1]
+30 DIM F[3]
+40 PRINT "B"
+50 END

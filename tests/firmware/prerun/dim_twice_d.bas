@@ -1,0 +1,4 @@
+10 PRINT "A"
+20 DIM E[2],E$[3]
+30 DIM D[2],D[3]
+40 END

@@ -1,0 +1,5 @@
+10 PRINT "A"
+20 DIM A[2,2]
+30 X=A[1]
+40 DIM A[3]
+50 END
