@@ -59,14 +59,22 @@ ROM_TARGETS: dict[type, Callable] = {}
 
 
 class Compiler:
-    def __init__(self, machine: MachineState) -> None:
+    def __init__(self, machine: MachineState, keyboard: bool = False) -> None:
         self.m = machine
         self.x = ExpressionCompiler(machine)
         self.lines = machine.lines
+        #: compiling a line typed at the keyboard (it has no line number)
+        self.keyboard = keyboard
         self.position = {line.number: i for i, line in enumerate(self.lines)}
 
     def compile_all(self) -> list[Op]:
         return [self.statement(i, line.statement) for i, line in enumerate(self.lines)]
+
+    def line_number(self, index: int) -> int | None:
+        """The number of the program line at ``index``; None for a keyboard line."""
+        if self.keyboard or not 0 <= index < len(self.lines):
+            return None
+        return self.lines[index].number
 
     def target(self, number: int) -> Callable[[], int]:
         pos = self.position.get(number)
@@ -173,7 +181,8 @@ class Compiler:
     def _print(self, index, st: ast.Print) -> Op:
         items = self.print_items(st.items)
         m = self.m
-        return lambda: m.print_list(items)
+        number = self.line_number(index)
+        return lambda: m.print_list(items, number)
 
     def _disp(self, index, st: ast.Disp) -> Op:
         items = self.print_items(st.items)
@@ -188,10 +197,11 @@ class Compiler:
         m = self.m
         if st.format_line is None:
             items = self.print_items(st.items)
+            number = self.line_number(index)
 
             def write_free() -> None:
                 m.write_select(select())
-                m.print_list(items)
+                m.print_list(items, number)
             return write_free
         # a TAB in the list moves nothing: the FORMAT places the items (firmware probe
         # tests/firmware/entry/tab_write_runs: WRITE (15,900)1;TAB 12;2 as without it)

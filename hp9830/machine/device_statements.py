@@ -81,7 +81,9 @@ class DeviceStatements:
                    self.print_layout.send)
         return line
 
-    def print_list(self, items) -> None:
+    def print_list(self, items, line: int | None = None) -> None:
+        """PRINT of ``items`` in program line ``line`` (None: typed at the keyboard)."""
+        self.print_line_number = line
         layout = self.printing_line()
         printed = len(self.printer.lines)
         try:
@@ -90,6 +92,7 @@ class DeviceStatements:
             layout.terminate()
             self.close_disp_line()
             raise
+        self.print_error_display = layout.pending      # the display at an error's halt
         if ends_open:
             self.disp_open, self.disp_owner = True, "print"
             self.display.show(layout.pending)
@@ -105,19 +108,43 @@ class DeviceStatements:
     def _recoverable_in_print(self, layout: PrintLayout) -> None:
         """A recoverable error inside PRINT: the part already built is printed at once; the
         rest of the list comes out on a fresh line, which the display then shows after the
-        error message (see ``print_tail``)."""
+        error message (see ``print_tail``).
+
+        The message is written into the display buffer, and the list goes on two columns
+        after it: the zones and the 72-column break of the rest of the line are counted
+        from there, while the printer gets only what follows (firmware probe
+        ``numbers2/e_print``: in line 11, ``PRINT 1/0,1`` with FLOAT 11 prints the 1 in
+        column 23, zone 45 of the buffer less the 22 columns of ``ERROR 103 IN LINE 11``
+        and its two blanks)."""
         err = self.arith.pending
         if err is None or err.tail_from is not None:
             return
         layout.terminate()
-        err.tail_from = len(self.printer.lines)
+        line = self.print_line_number
+        if line is None:
+            err.tail_from = len(self.printer.lines)
+            return
+        # each message shows as its error comes (the statement's earlier ones first)
+        for each in (*self.arith.superseded, err):
+            if each.tail_from is None:
+                each.tail_from = len(self.printer.lines)
+                self.display.show(BasicError(each.code, line).message())
+        layout.overlay(BasicError(err.code, line).message() + "  ")
 
     def print_tail(self, err: BasicError) -> str | None:
+        """What the display shows at the halt of a recoverable error inside PRINT, None for
+        another statement's.  In a program line the messages have been shown as the errors
+        came and the display holds the buffer as the statement left it: the last message,
+        two blanks and the rest of the list, or the line the rest wrapped onto
+        (``numbers2/e_print``: ``ERROR 103 IN LINE 2`` and then `` 3``); a keyboard line
+        shows the message, two blanks and the first line printed after it."""
         start = err.tail_from
         if start is None:
             return None
+        if self.print_line_number is not None:
+            return self.print_error_display
         printed = self.printer.lines[start:]
-        return printed[0] if printed else self.print_layout.pending
+        return err.message() + "  " + (printed[0] if printed else self.print_layout.pending)
 
     def disp_list(self, items) -> None:
         """DISP: the line is built with the PRINT rules and shown after each item; a DISP

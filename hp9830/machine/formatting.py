@@ -176,6 +176,12 @@ class PrintLayout:
         receiving what a PRINT built in the display buffer)."""
         self._line += text
 
+    def overlay(self, text: str) -> None:
+        """The line becomes ``text``, which the printer does not get (an error message the
+        firmware writes into the display buffer in the middle of a PRINT)."""
+        self._line = text
+        self._number_start = None
+
     def take(self) -> str:
         """The line so far, which is then empty (WRITE goes on from it)."""
         text, self._line = self._line, ""

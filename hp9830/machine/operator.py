@@ -186,7 +186,7 @@ class OperatorPanel:
         self.unset_scalars.update(node.name for node in ast.walk(st) if isinstance(node, ast.Var))
         self.last_number = None
         try:
-            compiler = Compiler(self)
+            compiler = Compiler(self, keyboard=True)
             compiler.statement(0, st)()
             if isinstance(st, ast.Let) and not ast.is_text(st.targets[0]):
                 self.last_number = compiler.x.number(st.targets[0])()

@@ -64,6 +64,10 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         self.disp_open = False
         #: which statement left the display line open: "print" or "disp"
         self.disp_owner = ""
+        #: the program line of the PRINT being run (None: a keyboard line) and what the
+        #: display shows if a recoverable error inside it halts the machine
+        self.print_line_number: int | None = None
+        self.print_error_display = ""
         self.plotter = plotter
         #: the cassette drive (hp9830.devices.cassette.CassetteDrive); None: no cassette in it
         self.cassette = None
@@ -317,13 +321,14 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
                     err = arith.pending
                     arith.pending = None
                     err.line = lines[pc].number
-                    for earlier in arith.superseded:
-                        self.display.show(BasicError(earlier.code, err.line).message())
-                    arith.superseded.clear()
-                    self.display.show(err.message())
                     tail = self.print_tail(err)
+                    if tail is None or self.print_line_number is None:   # else shown already
+                        for earlier in arith.superseded:
+                            self.display.show(BasicError(earlier.code, err.line).message())
+                        self.display.show(err.message())
+                    arith.superseded.clear()
                     if tail is not None:
-                        self.display.show(err.message() + "  " + tail)
+                        self.display.show(tail)
                     return Halt("recoverable", pc + 1 if nxt is None else nxt, err.line, err)
                 pc = pc + 1 if nxt is None else nxt
         except Stop as stop:

@@ -37,9 +37,9 @@ def power(a: Decimal, b: Decimal) -> Decimal:
         raise BasicError(54)
     if integral and 1 <= abs(b) <= logarithms.POWER_BY_PRODUCTS:
         if b > 0:
-            return ranged(logarithms.whole_power(a, int(b)))
+            return _products(a, int(b))
         try:
-            product = ranged(logarithms.whole_power(a, int(-b)))
+            product = _products(a, int(-b))
         except Recoverable as first:
             # the product's error shows and its substitute is inverted: 10↑(-100) is
             # ERROR 100, then ERROR 101 and 0 (firmware probe numbers2/e_rec)
@@ -60,7 +60,19 @@ def whole_power(a: Decimal, n: int) -> Decimal:
     """A↑n for a whole n, 1 <= n <= 32767 (``power`` with such a B): repeated products."""
     if not a:
         return ZERO
-    return ranged(logarithms.whole_power(a, n))
+    return _products(a, n)
+
+
+def _products(a: Decimal, n: int) -> Decimal:
+    """a^n by repeated products, range-checked: an overflow's substitute has the sign of
+    the power, wherever in the products it happened ((-70.6545906430)↑241 is
+    -9.99999999999E99, firmware probe numbers2/p_pow)."""
+    try:
+        return ranged(logarithms.whole_power(a, n))
+    except Recoverable as r:
+        if r.code == 100:
+            raise Recoverable(100, huge(a < 0 and n % 2 == 1)) from None
+        raise
 
 
 def ranged(v: Decimal) -> Decimal:

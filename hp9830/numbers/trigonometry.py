@@ -30,6 +30,7 @@ from __future__ import annotations
 from decimal import Decimal
 
 from .arithmetic import add, div, mul, sub, unranged_quotient
+from .errors import Recoverable
 from .registers import FULL, UNIT, parts, value
 from .roots import square_root
 from .value import HUGE, ONE, ZERO
@@ -138,7 +139,11 @@ def _circular(x: Decimal, unit: str, tangent: bool) -> Decimal:
         t = -t
     if tangent:
         return t
-    s = div(t, square_root(add(mul(t, t), ONE)))
+    try:
+        square = mul(t, t)
+    except Recoverable:             # the routine's own square is not range-checked: a tiny
+        square = ZERO               # t's vanishes (SIN(4.4E-60) is 4.4E-60, no ERROR 101)
+    s = div(t, square_root(add(square, ONE)))
     if abs(s) > ONE:                  # the firmware clips a sine beyond 1
         return -ONE if s < 0 else ONE
     return s
@@ -151,7 +156,14 @@ def sine(x: Decimal, unit: str) -> Decimal:
 
 def cosine(x: Decimal, unit: str) -> Decimal:
     """COS(x): the sine of x (in radians) plus a quarter turn."""
-    radians = x if unit not in TO_RADIANS else div(x, TO_RADIANS[unit])
+    if unit in TO_RADIANS:
+        try:
+            radians = div(x, TO_RADIANS[unit])
+        except Recoverable as r:    # the conversion underflows: ERROR 101, and the cosine
+            # of its substitute 0 is the value (COS(6.7E-99) in DEG is 1)
+            raise Recoverable(r.code, _circular(add(r.value, QUARTER), "RAD", tangent=False)) from None
+    else:
+        radians = x
     return _circular(add(radians, QUARTER), "RAD", tangent=False)
 
 
