@@ -24,6 +24,7 @@ _CONSTANT = re.compile(r"(\d+\.?\d*|\.\d+)(E[+-]?\d+)?")
 OPERAND_START = {"NUMBER", "NAME", "PI", "FUNC", "RND", "FN", "DET", "LEN", "POS", "VAL",
                  "ADDOP", "NOT", "STRING", "STRNAME", "SIGNED_NUMBER"}
 LIST_STATEMENTS = {"PRINT", "DISP", "LABEL"}
+_NO_ITEM_START = set(")]=<>*/^$")   # not #: PRINT # is ERROR 8
 _LET_FUNCTION = re.compile(r"(SIN|COS|TAN|ATN|EXP|LOG|LGT|SQR|ABS|INT|SGN|RND|FN[A-Z]?)[^A-Z0-9(]")
 
 
@@ -67,7 +68,7 @@ def statement_keyword(text: str) -> str | None:
 
 #: a malformed constant before the point where reading stopped is reported first
 #: (``1 END`` typed: the constant 1E has no exponent, ERROR 11)
-CONSTANT_ERRORS = {11, 12, 13}
+CONSTANT_ERRORS = {11, 12, 13, 19}   # 19: A$=A"BC", A$=1"ABC": a number for a string
 
 
 def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
@@ -96,6 +97,11 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         return 6                    # X="A"-1: a quoted string is no numeric operand
     if text[:pos].endswith("FN") and not text[pos:pos + 1].isalpha():
         return 21                   # PRINT FN(1): no function letter
+    if keyword in LIST_STATEMENTS and before == 6:
+        return 6                    # DISP ,AB  PRINT A;,CB: the list before is wrong already
+    if keyword in LIST_STATEMENTS and 0 < pos < len(text) and text[pos] in _NO_ITEM_START \
+            and re.search(r"(^(PRINT|DISP|LABEL\([^)]*\))|[,;])$", text[:pos]):
+        return 6                    # PRINT )1E5, DISP A,=B, PRINT $"X": no item begins so
     if keyword in LIST_STATEMENTS and 0 < pos < len(text) and text[pos - 1] == '"' \
             and text[:pos].count('"') % 2 == 0 and text[pos] not in ",;":
         # after a quoted string an item may follow with no separator, so what stands
@@ -108,8 +114,8 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         return 6 if text[pos] in ",;" else 8
     if keyword in ("WRITE", "OUTPUT") and 0 < pos < len(text) and before is None:
         return 6                    # WRITE (15,900);  WRITE (15,900)X;;  WRITE (15,10)A B
-    if keyword in ("WRITE", "OUTPUT") and {"INT", "STAR"} <= expected:
-        return 4                    # WRITE (15,)  WRITE (15,X)A: no FORMAT line number
+    if keyword in ("WRITE", "OUTPUT", "LABEL") and {"INT", "STAR"} <= expected:
+        return 4                    # WRITE (15,)  WRITE (15,X)A  LABEL ()*"AB": no FORMAT line
     if keyword is None:
         target = IMPLIED_TARGET.match(text)
         if target is None or pos <= target.end():
@@ -154,7 +160,7 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
             return 6
         if re.match(r"PI|[0-9.]", text[3:]):
             return 31
-    if keyword == "LET" and "EQUAL" in expected and pos > 3:
+    if keyword == "LET" and "EQUAL" in expected and pos > 3 and "=" not in text[:pos]:
         return 31
     if re.search(r"FN[A-Z]$", text[:pos]):
         return 6
@@ -215,6 +221,10 @@ def _statement_error(keyword: str | None, text: str, pos: int, expected: set[str
                 return 14           # GOTO 2 OF, GOTO 2 OF 1.5: after a constant selector
             if "INT" in expected:
                 return 4            # GOTO X OF: no line number
+            if before is None and pos < len(text):
+                return 14           # GOTO X OF 10)0,200: no comma after a line number
+        elif before in (None, 25) and 0 < pos < len(text):
+            return 25               # GOTO 0X10, GOTO X OOF 10: the expression wants OF
     if keyword == "RESTORE" and pos == len(keyword):
         return 4                    # RESTORE X
     if keyword == "IF" and "THEN" in expected and not text.startswith("THEN", pos):
@@ -235,7 +245,7 @@ def _statement_error(keyword: str | None, text: str, pos: int, expected: set[str
             return 30               # FOR I TO 2
         if before is None and "STEP" not in text[:pos]:
             return 29               # FOR I=1 TO 2 X, FOR I=1 TO 10 BY 2
-    if keyword == "DATA" and re.match(r"[+-](?![0-9.])", text[pos:]):
+    if keyword == "DATA" and re.match(r"[+-](?![0-9.])", text[pos:]) and text[pos - 1] in ",A":
         return 13                   # DATA -, DATA +-1: a sign without a number
     if keyword == "MAT" and text[:pos] == "MATREAD":
         return 26                   # MAT READ without a matrix
