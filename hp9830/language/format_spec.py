@@ -16,9 +16,9 @@ IMPROPER_FORMAT = 32  # improper FORMAT specification (entry)
 MISSING_INTEGER = 4
 MISSING_COMMA = 14
 NO_CLOSING_QUOTE = 20
-#: the largest repeat count, width or decimal count accepted: F1000.2, 999X, 300F5.1 and
-#: F5.999 are taken, F32767.2, 32767X, 32768F5.1 ERROR 4 (firmware probe
-#: tests/firmware/entry/ee_format_limits)
+#: the largest repeat count, width or decimal count accepted: F9999.2, 9999X, 9999"A" and
+#: F5.9999 are taken, F10000.2, 10000X, F5.10000 ERROR 4 (firmware probes
+#: tests/firmware/entry/ee_limits, ee_format_limits)
 MAX_FORMAT_INTEGER = 9999
 
 
@@ -87,7 +87,17 @@ class _Scanner:
             self.pos += 1
         if self.pos == start:
             return None
-        value = int("".join(self.chars[start:self.pos]))
+        # the digits are gathered in a 16-bit word: a product by ten past 32767 is ERROR 4,
+        # but the digit added after it is not checked, so 32768 and 32769 are read as
+        # negative numbers (F5.32768 is then ERROR 14, F32768.2 ERROR 4: a width must be 1
+        # or more; probe tests/firmware/entry/ee_format_limits)
+        value = 0
+        for digit in self.chars[start:self.pos]:
+            if value * 10 > 32767:
+                raise BasicError(MISSING_INTEGER)
+            value = value * 10 + int(digit)
+        if value > 32767:
+            value -= 65536
         if value > MAX_FORMAT_INTEGER:
             raise BasicError(MISSING_INTEGER)    # ERROR 4: integer out of range
         return value
@@ -137,6 +147,8 @@ def _parse_item(scan: _Scanner) -> list[FormatItem]:
         decimals = scan.integer()
         if decimals is None:
             raise BasicError(MISSING_INTEGER)
+        if decimals < 0:
+            raise BasicError(MISSING_COMMA)
         return [NumericField(ch, width, decimals)] * repeat
     if ch == "X":
         return [Literal(" " * repeat)]

@@ -209,7 +209,10 @@ class PrintLayout:
         """
         self._number_start = None
         self._after_tab = True
-        if column > self.width:
+        if column > self.width or len(self._line) > self.width:
+            # so does any TAB once a separator has padded the line past the width
+            # (TAB(33) there ends the line, a TAB(79) after it prints an empty line:
+            # firmware probes printing/print_past_width, layout_random)
             self._emit(self._line)
             self._line = ""
             return
