@@ -9,16 +9,17 @@ way (``PRINT EXP(-300);EXP(231)``: ERROR 101, then ERROR 100 and the halt).
 """
 from __future__ import annotations
 
-from decimal import ROUND_FLOOR, Decimal
+from decimal import ROUND_FLOOR, ROUND_HALF_UP, Decimal
 
 from . import functions
 from .arithmetic import add as _add, div as _div, mul as _mul
 from .errors import BasicError, Recoverable
-from .value import ONE, TRUNCATE, ZERO
+from .value import ONE, ZERO
 
 #: frac(PI/2): the power-on state of RND
 RND_SEED = Decimal("0.5707963268")
 _RND_FACTOR = Decimal(841)
+_RND_PLACE = Decimal("1E-10")
 
 
 class ArithmeticUnit:
@@ -120,12 +121,22 @@ class ArithmeticUnit:
 
     # -- RND ---------------------------------------------------------------------------
     def rnd(self, x: Decimal) -> Decimal:
-        """x <- frac(841 x), from the power-on seed frac(PI/2); RND(-x) reseeds with |x|."""
+        """x <- frac(841 x) from the power-on seed frac(PI/2), kept to ten decimals.
+
+        RND(-s) starts again from s itself, negative: the fraction is taken downwards, so
+        RND(-0.3) is 0.7 and RND(-123.456) 0.504 (firmware probe ``numbers2/r_seeds``).  A
+        product past the range is ERROR 100 and its substitute becomes the state
+        (RND(-9.99999999999E99) is -9.99999999999E99, and so is each RND after it).  The
+        firmware's low digits for a seed of eleven or twelve digits are not modelled."""
         if x < 0:
-            self.rnd_state = -x
+            self.rnd_state = x
         product = _RND_FACTOR * self.rnd_state
+        if product.adjusted() > 99:
+            self.rnd_state = functions.huge(product < 0)
+            return self.recover(100, self.rnd_state)
         frac = product - product.to_integral_value(rounding=ROUND_FLOOR)
-        self.rnd_state = TRUNCATE.plus(frac) if frac else ZERO
+        frac = frac.quantize(_RND_PLACE, rounding=ROUND_HALF_UP)
+        self.rnd_state = frac if frac and frac < ONE else ZERO
         return self.rnd_state
 
 
