@@ -65,10 +65,10 @@ class MatrixROM:
             self.m.close_disp_line()
 
     def det(self, name: str) -> Decimal:
-        a = self.values(name)
-        if len(a) != len(a[0]):
+        array = self.array(name)
+        if array.work_rows != array.work_cols:
             raise BasicError(66)
-        return self._determinant(a)
+        return self._determinant(array.rows_of_values())
 
     def assign(self, st: ast.MatAssign, scalar: Decimal | None, dims: list[int]) -> None:
         target = self.m.arrays.get(st.target)
@@ -86,7 +86,25 @@ class MatrixROM:
             target.fill([[ONE if (op == "idn" and i == j) else (ZERO if op == "idn" else fill)
                           for j in range(cols)] for i in range(rows)])
             return
-        operands = [self.values(n) for n in st.operands]
+        # the shapes are checked before any element is read (firmware probe matrix/
+        # mat_order: MAT C=B*A of a B never set is ERROR 69, MAT A=INV(B) of a 2x3 B into
+        # a 3x3 A ERROR 69, DET of a 2x3 B ERROR 66, not the unset elements' ERROR 41)
+        arrays = [self.array(n) for n in st.operands]
+        shapes = [(a.work_rows, a.work_cols) for a in arrays]
+        target_shape = (target.work_rows, target.work_cols)
+        if op in ("add", "sub") and shapes[0] != shapes[1]:
+            raise BasicError(69)
+        if op == "mul" and (shapes[0][1] != shapes[1][0]
+                            or target_shape != (shapes[0][0], shapes[1][1])):
+            raise BasicError(69)
+        if op == "inv" and target_shape != shapes[0]:
+            raise BasicError(69)
+        if op in ("copy", "add", "sub", "scalar") and target_shape != shapes[0]:
+            raise BasicError(69)
+        if op == "trn" and target_shape != shapes[0][::-1]:
+            raise BasicError(69)
+        # an element never set: ERROR 40 for TRN (as for MAT PRINT), 41 for the others
+        operands = [a.rows_of_values(40 if op == "trn" else 41) for a in arrays]
         if op == "copy":
             result = [row[:] for row in operands[0]]
         elif op in ("add", "sub"):
