@@ -97,8 +97,13 @@ class MatrixROM:
         if op == "mul" and (shapes[0][1] != shapes[1][0]
                             or target_shape != (shapes[0][0], shapes[1][1])):
             raise BasicError(69)
-        if op == "inv" and target_shape != shapes[0]:
-            raise BasicError(69)
+        if op == "inv":                 # the rows first: a 2x3 into a 3x3 is 69, into
+            if target_shape[0] != shapes[0][0]:     # a 2x2 66 (not square)
+                raise BasicError(69)
+            if shapes[0][0] != shapes[0][1]:
+                raise BasicError(66)
+            if target_shape != shapes[0]:
+                raise BasicError(69)
         if op in ("copy", "add", "sub", "scalar") and target_shape != shapes[0]:
             raise BasicError(69)
         if op == "trn" and target_shape != shapes[0][::-1]:
