@@ -22,6 +22,7 @@ from .formatting import NumberFormat
 from .memory import FOR_WORKSPACE_WORDS, STATEMENT_WORKSPACE_WORDS
 
 from .state import MachineState
+from .storage import element_writer
 
 Op = Callable[[], Optional[int]]
 
@@ -121,12 +122,7 @@ class Compiler:
             return set_var
         if isinstance(target, ast.Element):
             array = self.m.array_getter(target.name, len(target.subscripts))
-            subs = [self.x.number(s) for s in target.subscripts]
-            if len(subs) == 1:
-                i = subs[0]
-                return lambda value: array().set(value, i())
-            i, j = subs
-            return lambda value: array().set(value, i(), j())
+            return element_writer(array, [self.x.number(s) for s in target.subscripts])
         rom = ROM_TARGETS.get(type(target))
         if rom is None:
             raise BasicError(6)

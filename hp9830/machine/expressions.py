@@ -21,6 +21,7 @@ from ..numbers.functions import whole_power
 from ..numbers.logarithms import POWER_BY_PRODUCTS
 
 from . import operations
+from .storage import element_reader
 from .state import MachineState
 
 Num = Callable[[], Decimal]
@@ -95,12 +96,7 @@ class ExpressionCompiler:
 
     def _element(self, node: ast.Element) -> Num:
         array = self.m.array_getter(node.name, len(node.subscripts))
-        subs = [self.number(s) for s in node.subscripts]
-        if len(subs) == 1:
-            i = subs[0]
-            return lambda: array().get(i())
-        i, j = subs
-        return lambda: array().get(i(), j())
+        return element_reader(array, [self.number(s) for s in node.subscripts])
 
     def _unary(self, node: ast.Unary) -> Num:
         operand = self.number(node.operand)

@@ -7,6 +7,7 @@ variable ``A`` and an array ``A[ ]`` are different things.
 from __future__ import annotations
 
 from decimal import ROUND_HALF_UP, Decimal
+from typing import Callable
 
 from .errors import BasicError
 
@@ -81,6 +82,53 @@ class NumArray:
     def fill(self, rows: list[list[Decimal]]) -> None:
         self.work_rows, self.work_cols = len(rows), (len(rows[0]) if rows else 1)
         self.cells[: self.work_rows * self.work_cols] = [v for row in rows for v in row]
+
+
+def element_reader(array: Callable[[], NumArray],
+                   subscripts: list[Callable[[], Decimal]]) -> Callable[[], Decimal]:
+    """A[I] or A[I,J] as one closure: the array (``array()``), then the subscripts, then
+    the element, with ``NumArray.get``'s errors; a one-subscript element is read in place."""
+    if len(subscripts) != 1:
+        i, j = subscripts
+        return lambda: array().get(i(), j())
+    i = subscripts[0]
+    small = _SMALL
+
+    def element() -> Decimal:
+        a = array()
+        v = i()
+        r = small.get(v)
+        if r is None:
+            r = subscript(v)
+        if not 1 <= r <= a.work_rows:
+            raise BasicError(42)
+        value = a.cells[(r - 1) * a.work_cols]
+        if value is None:
+            raise BasicError(40)
+        return value
+    return element
+
+
+def element_writer(array: Callable[[], NumArray],
+                   subscripts: list[Callable[[], Decimal]]) -> Callable[[Decimal], None]:
+    """A[I]=value or A[I,J]=value as one closure (the array, then the subscripts, as
+    ``NumArray.set``); a one-subscript element is written in place."""
+    if len(subscripts) != 1:
+        i, j = subscripts
+        return lambda value: array().set(value, i(), j())
+    i = subscripts[0]
+    small = _SMALL
+
+    def set_element(value: Decimal) -> None:
+        a = array()
+        v = i()
+        r = small.get(v)
+        if r is None:
+            r = subscript(v)
+        if not 1 <= r <= a.work_rows:
+            raise BasicError(42)
+        a.cells[(r - 1) * a.work_cols] = value
+    return set_element
 
 
 class StrVar:

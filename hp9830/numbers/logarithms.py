@@ -25,6 +25,7 @@ each with eleven significant digits (0.69314718056, 0.095310179804, ...).
 from __future__ import annotations
 
 from decimal import Decimal
+from functools import lru_cache
 
 from .arithmetic import div, mul, sub
 from .registers import FULL, UNIT, parts, value
@@ -40,8 +41,13 @@ _ONE = Decimal(1)
 POWER_BY_PRODUCTS = 32767
 
 
+@lru_cache(maxsize=4096)
 def ln_mantissa(m: int) -> int:
-    """-ln(m / 10^12) in units of 1E-11, for a mantissa 10^11 <= m < 10^12."""
+    """-ln(m / 10^12) in units of 1E-11, for a mantissa 10^11 <= m < 10^12.
+
+    A pure function of the mantissa, remembered for the last few thousand: a program
+    takes the logarithm of the same values again and again (BODE's four diagrams share
+    their frequencies), and the pseudo-division takes some fifty steps."""
     y = m
     total = 0
     for j in range(12):

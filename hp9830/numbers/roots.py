@@ -24,6 +24,9 @@ from .errors import BasicError
 from .registers import FULL, scaleb as _scaleb
 from .value import QUANTUM, ZERO
 
+#: the register's capacity as a float (the last digits are worked out in floats)
+_FULL = float(FULL)
+
 # The conversions multiply by powers of ten (``QUANTUM``): exact for these short values in
 # the thread's context (see ``registers``) and several times cheaper than scaleb.
 
@@ -45,32 +48,37 @@ def square_root(x: Decimal) -> Decimal:
     t = ((m + 1) >> 1 if e & 1 else (m + 10) // 20) * 200000000
     # the first ten root digits (register positions 2-11): exact
     q = isqrt(t)
-    r = (t - q * q) * 50
+    r = t - q * q
     if not r:                                   # exact: the routine stopped early
         root = q * 100
     else:
+        # the last two digits in floats: every quantity below is a whole number under
+        # 2^53 (r <= 100q < 10^12, b < 10^11), so each float operation is exact
+        r = float(r * 50)
+        b = float(q * 10)
         # 11th digit: the marker 5 has left the register; the subtrahend is q*10 + count,
         # so c subtractions take c*b + c(c-1)/2, each allowed while it leaves the rest
         # positive
-        b = q * 10
-        c = (r - 1) // b
-        if c > 9:
-            c = 9
-        taken = c * b + (c * (c - 1) >> 1)
+        c = (r - 1.0) // b
+        if c > 9.0:
+            c = 9.0
+        taken = c * b + c * (c - 1.0) * 0.5
         while c and taken >= r:
-            c -= 1
-            taken = c * b + (c * (c - 1) >> 1)
+            c -= 1.0
+            taken = c * b + c * (c - 1.0) * 0.5
         r -= taken
         x = b + c
         if x == r:
-            root = x * 10
+            root = int(x) * 10
         else:
-            r = r * 10 % FULL
+            r *= 10.0                           # the shift out of the 12-digit register
+            if r >= _FULL:
+                r -= _FULL
             # 12th digit: the counting digit is outside the register as well: subtrahend x
-            c = (r - 1) // x
-            if c > 9:
-                c = 9
-            root = x * 10 if r - c * x == x else x * 10 + c
+            c = (r - 1.0) // x
+            if c > 9.0:
+                c = 9.0
+            root = int(x * 10.0 if r - c * x == x else x * 10.0 + c)
     if -199 <= e <= 199:
         return QUANTUM[exponent - 11] * root
     return _scaleb(Decimal(root), exponent - 11)

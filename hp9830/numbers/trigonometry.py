@@ -28,6 +28,7 @@ and a vector rotation in 12-digit registers.
 from __future__ import annotations
 
 from decimal import Decimal
+from functools import lru_cache
 
 from .arithmetic import add, div, mul, sub, unranged_quotient
 from .errors import Recoverable
@@ -172,8 +173,10 @@ def tangent(x: Decimal, unit: str) -> Decimal:
     return _circular(x, unit, tangent=True)
 
 
+@lru_cache(maxsize=4096)
 def _vectoring(t: Decimal) -> Decimal:
-    """atan t for 0 < t <= 1 by the vectoring rotation."""
+    """atan t for 0 < t <= 1 by the vectoring rotation (a pure function of t's value,
+    remembered for the last few thousand arguments)."""
     _, m, e = parts(t)
     j0 = -e
     x = UNIT
