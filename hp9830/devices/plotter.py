@@ -83,7 +83,9 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
   without counting.  Relative moves are recorded as sent beyond 9999
   (``plot_label_format`` has moves at x = 10667) but stop at 0 on each axis, as
   the plotter (GO9800's 9862A, the oracle's recorder) does; the renderer clips
-  the rest at the paper edge.
+  the rest at the paper edge.  Not modelled: that plotter's pen-colour escape (a pen-up
+  move to x = 9999, y < 16 selects colour y and does not move; colour 0 keeps the pen
+  up for good), which no real 9862A has (tests/plotter_firmware/README.md).
 * ERROR 81 [card]: height or width (height/aspect·distortion) over 18.4 % of
   the area; an aspect of 0 counts as too wide; a CPLOT move too large for the
   ROM's 16-bit arithmetic (see ``cplot``).  LABEL with a size and CPLOT raise

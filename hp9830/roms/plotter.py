@@ -17,7 +17,7 @@ from ..devices.plotter import Plotter9862A
 from ..language import ast
 from ..machine.compiler import ROM_STATEMENTS, Compiler, Op
 from ..machine.device_statements import KeyboardWait
-from ..machine.format_spec import format_label
+from ..machine.format_spec import format_label, write_lines
 from ..machine.formatting import PrintLayout
 
 
@@ -55,7 +55,7 @@ def label(machine, params: list[Decimal], spec, items) -> None:
         distortion = params[3] if len(params) > 3 else None
         p.label_params(height=height, aspect=aspect, distortion=distortion,
                        angle=angle, unit=machine.arith.angle)
-    if spec is None:
+    if spec is None or (items and not spec.has_field):
         lines: list[str] = []
         layout = PrintLayout(width=72, emit=lines.append)
         ends_open = machine.place_items(layout, items)
@@ -63,6 +63,13 @@ def label(machine, params: list[Decimal], spec, items) -> None:
         # laid out as PRINT would (72 columns), but the plotter's line does not break:
         # the next item follows the padding blanks on the same line (plot_label_long)
         text = "".join(lines + ([layout.pending] if layout.pending else []))
+        if spec is not None:
+            # through a FORMAT with no numeric field: its literals, then the list as
+            # PRINT lays it out from a fresh buffer, which the display shows, as WRITE
+            # does (plot_label_string_format; tests/firmware/writing/write_no_field)
+            machine.display.show(display_form(text.split("\n")[-1]))
+            text = "\n".join(write_lines(spec, [])) + text
+            ends_open = False
     else:
         text = format_label(spec, [value() for _, value, _ in items])
         ends_open = False           # a FORMAT LABEL leaves the display as it was
