@@ -183,7 +183,8 @@ class Compiler:
     def _disp(self, index, st: ast.Disp) -> Op:
         items = self.print_items(st.items)
         m = self.m
-        return lambda: m.disp_list(items)
+        number = self.line_number(index)
+        return lambda: m.disp_list(items, number)
 
     def _write(self, index, st: ast.Write) -> Op:
         """WRITE (15,*) is PRINT without the keyword's own line (it shares the printer's

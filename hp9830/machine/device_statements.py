@@ -116,14 +116,21 @@ class DeviceStatements:
         ``numbers2/e_print``: in line 11, ``PRINT 1/0,1`` with FLOAT 11 prints the 1 in
         column 23, zone 45 of the buffer less the 22 columns of ``ERROR 103 IN LINE 11``
         and its two blanks)."""
+        self._error_into_buffer(layout, printing=True)
+
+    def _recoverable_in_disp(self, layout: PrintLayout) -> None:
+        """A recoverable error inside DISP: as inside PRINT, without a printer line
+        (``numbers2/e_disp``: ``DISP "A",1/0`` shows A, the message, then the message and
+        the value)."""
+        self._error_into_buffer(layout, printing=False)
+
+    def _error_into_buffer(self, layout: PrintLayout, printing: bool) -> None:
         err = self.arith.pending
         if err is None or err.tail_from is not None:
             return
-        layout.terminate()
+        if printing:
+            layout.terminate()
         line = self.print_line_number
-        if line is None:
-            err.tail_from = len(self.printer.lines)
-            return
         # each message shows as its error comes (the statement's earlier ones first)
         for each in (*self.arith.superseded, err):
             if each.tail_from is None:
@@ -132,29 +139,28 @@ class DeviceStatements:
         layout.overlay(BasicError(err.code, line).message() + "  ")
 
     def print_tail(self, err: BasicError) -> str | None:
-        """What the display shows at the halt of a recoverable error inside PRINT, None for
-        another statement's.  In a program line the messages have been shown as the errors
-        came and the display holds the buffer as the statement left it: the last message,
-        two blanks and the rest of the list, or the line the rest wrapped onto
-        (``numbers2/e_print``: ``ERROR 103 IN LINE 2`` and then `` 3``); a keyboard line
-        shows the message, two blanks and the first line printed after it."""
-        start = err.tail_from
-        if start is None:
+        """What the display shows at the halt of a recoverable error inside PRINT or DISP,
+        None for another statement's.  The messages have been shown as the errors came,
+        and the display holds the buffer as the statement left it: the last message, two
+        blanks and the rest of the list, or the line the rest wrapped onto
+        (``numbers2/e_print``: ``ERROR 103 IN LINE 2`` and then `` 3``; a keyboard line's
+        message is ``ERROR 103``, ``numbers2/e_disp``)."""
+        if err.tail_from is None:
             return None
-        if self.print_line_number is not None:
-            return self.print_error_display
-        printed = self.printer.lines[start:]
-        return err.message() + "  " + (printed[0] if printed else self.print_layout.pending)
+        return self.print_error_display
 
-    def disp_list(self, items) -> None:
+    def disp_list(self, items, line: int | None = None) -> None:
         """DISP: the line is built with the PRINT rules and shown after each item; a DISP
         ending in ';' leaves it open for the next DISP or PRINT and for INPUT's or
         LETTER's '?'."""
+        self.print_line_number = line
         if not self.disp_open:
             self.close_disp_line()
         layout = self.disp_layout
         layout.route(DISP_BUFFER, self.display.show, None)
-        self.disp_open = self._place(layout, items, after_item=lambda: self.display.show(layout.pending))
+        self.disp_open = self._place(layout, items, before_number=self._recoverable_in_disp,
+                                     after_item=lambda: self.display.show(layout.pending))
+        self.print_error_display = layout.pending      # the display at an error's halt
         if self.disp_open:
             self.disp_owner = "disp"
             self.display.show(layout.pending)

@@ -206,7 +206,9 @@ class OperatorPanel:
             self.res = self.last_number
         pending, self.arith.pending = self.arith.pending, None
         self.arith.superseded.clear()
-        if pending is not None:      # a recoverable error: the message, then the value used
+        if pending is not None and pending.tail_from is not None:
+            pass                     # PRINT or DISP has shown the message and its buffer
+        elif pending is not None:    # a recoverable error: the message, then the value used
             shown = isinstance(st, (ast.Let, ast.Print, ast.Disp, ast.Write))
             value = f"  {self.display.text}" if shown else ""     # a PLOT shows no value
             self.display.show(f"{BasicError(pending.code).message()}{value}")

@@ -322,7 +322,7 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
                     arith.pending = None
                     err.line = lines[pc].number
                     tail = self.print_tail(err)
-                    if tail is None or self.print_line_number is None:   # else shown already
+                    if tail is None:        # else PRINT or DISP has shown the messages
                         for earlier in arith.superseded:
                             self.display.show(BasicError(earlier.code, err.line).message())
                         self.display.show(err.message())
