@@ -22,6 +22,22 @@ def subscript(value: Decimal) -> int:
     return small if small is not None else int(value.to_integral_value(rounding=ROUND_HALF_UP))
 
 
+def place(array: "NumArray", i: Decimal, j: Decimal | None = None) -> int:
+    """The cell of A[i] or A[i,j] in the working size, ERROR 42 outside it."""
+    r = _SMALL.get(i)               # ``subscript``, its common case in place
+    if r is None:
+        r = subscript(i)
+    if j is None:
+        c = 1
+    else:
+        c = _SMALL.get(j)
+        if c is None:
+            c = subscript(j)
+    if not (1 <= r <= array.work_rows and 1 <= c <= array.work_cols):
+        raise BasicError(42)
+    return (r - 1) * array.work_cols + (c - 1)
+
+
 class NumArray:
     """A numeric array of one or two dimensions (a 1-D array is a column vector)."""
 
@@ -37,27 +53,16 @@ class NumArray:
         return self.rows * self.cols
 
     def index(self, i: Decimal, j: Decimal | None = None) -> int:
-        r = _SMALL.get(i)               # ``subscript``, its common case in place
-        if r is None:
-            r = subscript(i)
-        if j is None:
-            c = 1
-        else:
-            c = _SMALL.get(j)
-            if c is None:
-                c = subscript(j)
-        if not (1 <= r <= self.work_rows and 1 <= c <= self.work_cols):
-            raise BasicError(42)
-        return (r - 1) * self.work_cols + (c - 1)
+        return place(self, i, j)
 
     def get(self, i: Decimal, j: Decimal | None = None) -> Decimal:
-        value = self.cells[self.index(i, j)]
+        value = self.cells[place(self, i, j)]
         if value is None:
             raise BasicError(40)
         return value
 
     def set(self, value: Decimal, i: Decimal, j: Decimal | None = None) -> None:
-        self.cells[self.index(i, j)] = value
+        self.cells[place(self, i, j)] = value
 
     def redim(self, rows: int, cols: int | None = None) -> None:
         """A new working size, not larger than the physical one (ERROR 67)."""
@@ -87,12 +92,19 @@ class NumArray:
 def element_reader(array: Callable[[], NumArray],
                    subscripts: list[Callable[[], Decimal]]) -> Callable[[], Decimal]:
     """A[I] or A[I,J] as one closure: the array (``array()``), then the subscripts, then
-    the element, with ``NumArray.get``'s errors; a one-subscript element is read in place."""
+    the element, read in place with ``NumArray.get``'s errors and order."""
+    small = _SMALL
     if len(subscripts) != 1:
         i, j = subscripts
-        return lambda: array().get(i(), j())
+
+        def element2() -> Decimal:
+            a = array()
+            value = a.cells[place(a, i(), j())]
+            if value is None:
+                raise BasicError(40)
+            return value
+        return element2
     i = subscripts[0]
-    small = _SMALL
 
     def element() -> Decimal:
         a = array()
@@ -111,13 +123,17 @@ def element_reader(array: Callable[[], NumArray],
 
 def element_writer(array: Callable[[], NumArray],
                    subscripts: list[Callable[[], Decimal]]) -> Callable[[Decimal], None]:
-    """A[I]=value or A[I,J]=value as one closure (the array, then the subscripts, as
-    ``NumArray.set``); a one-subscript element is written in place."""
+    """A[I]=value or A[I,J]=value as one closure: the array, then the subscripts, then the
+    element, written in place as ``NumArray.set`` does."""
+    small = _SMALL
     if len(subscripts) != 1:
         i, j = subscripts
-        return lambda value: array().set(value, i(), j())
+
+        def set_element2(value: Decimal) -> None:
+            a = array()
+            a.cells[place(a, i(), j())] = value
+        return set_element2
     i = subscripts[0]
-    small = _SMALL
 
     def set_element(value: Decimal) -> None:
         a = array()
