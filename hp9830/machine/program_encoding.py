@@ -190,7 +190,10 @@ class _Encoder:
             elif kind == "fn":
                 self.operand(variable_operand(text, "fn"))
                 if self.keyword != "DEF" or self.operands > 1:
-                    self.words.append(word(USER_FN))
+                    # the call's word is held: an operand right after it is stored in it
+                    # (PRINT FNAB[1], FNA applied to B[1], takes a word fewer than
+                    # PRINT FNA(B[1]); firmware probe tests/firmware/entry/words_entry_forms)
+                    self.pending = _EMPTY_WORD if USER_FN == NONE else USER_FN
             elif kind == "var" and self.rom == MATRIX_ROM and not text.endswith("$") \
                     and "paren" not in self.stack:
                 dims = self._matrix_dims() if self.operands == 0 else 0
