@@ -144,7 +144,7 @@ def parse_statement(text: str) -> ast.Statement:
             raise err.orig_exc from None
         raise err.orig_exc
     except UnexpectedInput as err:
-        raise BasicError(diagnose(text, err, _parses, _prefix_error)) from None
+        raise BasicError(diagnose(text, err, _parses, _prefix_error, _operand_error)) from None
 
 
 def _operand(text: str):
@@ -188,6 +188,15 @@ def _operand_parses(text: str) -> bool:
     except Exception:
         return False
     return True
+
+
+def _operand_error(text: str) -> int | None:
+    """The entry error of text read as one expression (None: it is one)."""
+    try:
+        parse_operand(text)
+    except BasicError as err:
+        return err.code
+    return None
 
 
 def _parses(text: str) -> bool:

@@ -71,7 +71,11 @@ def statement_keyword(text: str) -> str | None:
 CONSTANT_ERRORS = {11, 12, 13, 19}   # 19: A$=A"BC", A$=1"ABC": a number for a string
 
 
-def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
+_OPERATORS = set("+-*/^<>#\u2191")
+
+
+def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
+             operand_error=None) -> int:
     """The error number; ``parses(prefix)`` tells whether a prefix is a whole statement,
     ``prefix_error(prefix)`` the prefix's own error (None: it is a whole statement)."""
     expected = _expected(err)
@@ -107,6 +111,8 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         # after a quoted string an item may follow with no separator, so what stands
         # there is read as an expression: PRINT "A"="A" ERROR 6 (probe entry/ee_random1)
         return 6
+    if (keyword in LIST_STATEMENTS or text.startswith("MATPRINT")) and before == 8:
+        return 8                    # MAT PRINT THEN$: the matrix T, then no separator
     if (keyword in LIST_STATEMENTS or text.startswith("MATPRINT")) and 0 < pos < len(text) \
             and before is None:
         # a whole list, then more: a separator where no item follows is 6, anything else
@@ -118,6 +124,16 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         return 4                    # WRITE (15,)  WRITE (15,X)A  LABEL ()*"AB": no FORMAT line
     if keyword is None:
         target = IMPLIED_TARGET.match(text)
+        if target is not None and pos == target.end() and text[pos:pos + 1] in _OPERATORS:
+            # the target is read as an expression first: an error inside it is reported
+            # (X/=SIN(Y) ERROR 6, R<3ETURN 11), a whole one that is no variable is 5
+            # (A+1=2, E/ND; firmware probe entry/ee_mutations4)
+            target_text = text.split("=")[0]
+            code = operand_error(target_text) if operand_error is not None else None
+            if code == 6 and re.search(r"[0-9.]E(?![+-]?[0-9])", target_text):
+                code = 11           # the constant 3E with no exponent is read first
+            if code in (6, 11, 12, 13):
+                return code
         if target is None or pos <= target.end():
             return 5
     elif pos < len(keyword):
@@ -134,7 +150,8 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         return code
     if keyword == "DEF":
         if before is None and pos > 5:
-            return 7                # DEF FNF(X)=X, : characters after a whole statement
+            # DEF FNF(X)=X, : characters after a whole statement; DEF FNA(X))=X*2: no '='
+            return 7 if "=" in text[:pos] else 30
         return _def_error(text, pos, expected)
     if keyword == "TRANSFER":
         return _transfer_error(text[len(keyword):])
@@ -148,7 +165,8 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None) -> int:
         return 16
     if keyword == "DATA":
         return 7 if pos > 4 and text[pos - 1] not in ",A" and (text[pos - 1].isalnum() or text[pos - 1] in '."') else 23
-    if keyword in ("READ", "INPUT") and (pos == len(keyword) or "NAME" in expected):
+    if keyword in ("READ", "INPUT") and (pos == len(keyword) or "NAME" in expected) \
+            and text[:pos].count("[") == text[:pos].count("]"):
         return 26
     if keyword == "IF" and "INT" in expected:
         return 4
@@ -285,8 +303,8 @@ def _mat_error(text: str, pos: int, expected: set[str]) -> int | None:
         return 31                   # MAT A=(2), MAT A=(2)B, MAT A=B(1)
     if re.match(r"MAT[A-Z]=$", text[:pos]):
         return 15
-    if re.match(r"MAT[A-Z]=[A-Z]$", text[:pos]) and text[pos:pos + 1] in "/^\u2191":
-        return 31
+    if re.match(r"MAT[A-Z]=[A-Z]$", text[:pos]) and pos < len(text):
+        return 31                   # MAT A=B/C, MAT A=BB+C: no operation MAT has
     return None
 
 
