@@ -1,0 +1,3 @@
+10 PRINT "GO"
+20 STOP
+30 END
