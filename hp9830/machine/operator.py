@@ -99,6 +99,8 @@ class OperatorPanel:
                 self.display.show(BasicError(4).message())
                 return None
             number = int(target)
+            if self.prerun_error is not None:
+                self.run_unprepared()
             # no such line: the program goes on at the next line after it (flow_err: CONT 600
             # of a refused line 600 runs 610)
             pos = next((i for i, l in enumerate(self.lines) if l.number >= number), None)

@@ -91,6 +91,8 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         #: the common area: (kind, value) of each COM place, kept across RUN and LOAD,
         #: and the names the last RUN bound to its places (``common_area``)
         self.common: list[tuple] = []
+        #: a run CONT n started after a preparation error: nothing was allocated
+        self.unallocated = False
         self.common_names: list[tuple] = []
         self.arrays: dict[str, NumArray] = {}
         self.strings: dict[str, StrVar] = {}
@@ -141,6 +143,7 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         compiler = Compiler(self)
         self.data = [(i, item) for i, line in enumerate(self.lines)
                      if isinstance(line.statement, ast.Data) for item in line.statement.items]
+        self.unallocated = False
         keep_common(self)                   # the COM values stay in their places
         self.scalars.clear()
         self.unset_scalars.clear()
@@ -184,6 +187,25 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
                                    + named_function_words(self))
         self.reset_run_state()
 
+    def run_unprepared(self) -> None:
+        """CONT n after RUN found an error before the first line (ERROR 35, 38 ...): the
+        program runs from line n with no array or string made, each one used is ERROR 41
+        (firmware probes matrix/mat_prerun_cont, control/prerun_cont); a line that cannot
+        be compiled stops with its error when it is reached."""
+        self.prerun_error = None
+        self.unallocated = True
+        self.lines = self.program.ordered()
+        compiler = Compiler(self)
+        ops = []
+        for i, line in enumerate(self.lines):
+            try:
+                ops.append(compiler.statement(i, line.statement))
+            except BasicError as err:       # an array of unknown size: none was made
+                ops.append(_raiser(41 if err.code == 38 else err.code))
+        self.plain_ops = ops
+        self.apply_trace()
+        self.reset_run_state()
+
     def free_words(self) -> int:
         """Free words now (program, variables, GOSUB and FOR stacks)."""
         return free_words_running(self, self.program_word_count)
@@ -221,6 +243,8 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         def get() -> NumArray:
             array = arrays.get(name)
             if array is None:
+                if self.unallocated:
+                    raise BasicError(41)
                 array = arrays[name] = NumArray(name, 10, 10 if dims == 2 else 1, two_dim=dims == 2)
             return array
         return get
@@ -231,6 +255,8 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         def get() -> StrVar:
             var = strings.get(name)
             if var is None:
+                if self.unallocated:
+                    raise BasicError(41)
                 var = strings[name] = StrVar(name, 1)
             return var
         return get
@@ -417,3 +443,9 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         if isinstance(item, ast.Str) != is_text:
             raise BasicError(75)
         return item.text if is_text else item.value
+
+
+def _raiser(code: int):
+    def op():
+        raise BasicError(code)
+    return op
