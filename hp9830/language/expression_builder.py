@@ -40,6 +40,8 @@ class ExpressionBuilder(Transformer):
         return ast.Call("RND", arg)
 
     def fn_call(self, _, name, arg):
+        if len(str(name)) == 2 and str(name)[1].isdigit():
+            raise BasicError(7)     # Y=FNA0(3): FNA of the constant 0, then more
         if len(str(name)) != 1:
             raise BasicError(21)
         return ast.FnCall(str(name), arg)

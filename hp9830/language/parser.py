@@ -10,6 +10,8 @@ and a rejected line is not stored (its error is recorded instead).
 """
 from __future__ import annotations
 
+import re
+
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -119,6 +121,9 @@ def check_storable(text: str, lines_stored: bool) -> None:
         raise BasicError(COM_NOT_FIRST)
 
 
+_FRACTION_TARGET = re.compile(r"(GOTO|GOSUB)[0-9]*(\.[0-9]*|E[+-]?[0-9]+)$")
+
+
 def parse_statement(text: str) -> ast.Statement:
     """Parse one blank-free statement; raise BasicError with the machine's entry error."""
     text = text.replace("\u2191", "^")     # the ↑ key is character 94, in quotes too
@@ -136,6 +141,10 @@ def parse_statement(text: str) -> ast.Statement:
     outside = "".join(text.split('"')[0::2])          # the text outside quotes
     if not outside.isascii() and any(not ch.isascii() and ch != "\u2191" for ch in outside):
         raise BasicError(6 if "=" in text else 5)
+    if _FRACTION_TARGET.match(text):
+        # GOSUB 20.0: a line number is typed as a whole number, anything else is an
+        # expression that wants OF (firmware probe tests/firmware/entry/ee_mutations6)
+        raise BasicError(25)
     try:
         tree = lark_parser().parse(text, start="start")
         return StatementBuilder().transform(tree)

@@ -112,7 +112,8 @@ class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, Expre
         return ast.Write(select, fmt, tuple(items))
 
     def format_ref(self, token):
-        return None if str(token) == "*" else _int(token)
+        # the FORMAT line is a line number: LABEL (0)"AB" is ERROR 4 (probe entry/ee_mutations5)
+        return None if str(token) == "*" else _line_number(token)
 
     def write_list(self, *parts):
         """WRITE / OUTPUT items with their separators, as PRINT's (``;`` and a separator

@@ -99,6 +99,10 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
         return 18                   # a string where a number belongs: PRINT "A"+B$, AND A$=
     if re.match(r'(LET)?[A-Z][0-9]?(\[[^]]*\])?="', text) and pos > text.index('"'):
         return 6                    # X="A"-1: a quoted string is no numeric operand
+    if re.match(r'(LET)?[A-Z]\$(\[[^]]*\])?=(?![A-Z]\$|")', text) and pos > text.index("="):
+        return 19                   # A$=-"ABC", A$=(B+CX)/2: a number for a string
+    if keyword == "RESTORE" and before == 4:
+        return 4                    # RESTORE 0, : the line number is wrong first
     if text[:pos].endswith("FN") and not text[pos:pos + 1].isalpha():
         return 21                   # PRINT FN(1): no function letter
     if keyword in LIST_STATEMENTS and before == 6:
