@@ -93,58 +93,44 @@ def element_reader(array: Callable[[], NumArray],
                    subscripts: list[Callable[[], Decimal]]) -> Callable[[], Decimal]:
     """A[I] or A[I,J] as one closure: the array (``array()``), then the subscripts, then
     the element, read in place with ``NumArray.get``'s errors and order."""
-    small = _SMALL
-    if len(subscripts) != 1:
-        i, j = subscripts
+    if len(subscripts) == 1:
+        i = subscripts[0]
 
-        def element2() -> Decimal:
+        def element() -> Decimal:
             a = array()
-            value = a.cells[place(a, i(), j())]
+            value = a.cells[place(a, i())]
             if value is None:
                 raise BasicError(40)
             return value
-        return element2
-    i = subscripts[0]
+        return element
+    i, j = subscripts
 
-    def element() -> Decimal:
+    def element2() -> Decimal:
         a = array()
-        v = i()
-        r = small.get(v)
-        if r is None:
-            r = subscript(v)
-        if not 1 <= r <= a.work_rows:
-            raise BasicError(42)
-        value = a.cells[(r - 1) * a.work_cols]
+        value = a.cells[place(a, i(), j())]
         if value is None:
             raise BasicError(40)
         return value
-    return element
+    return element2
 
 
 def element_writer(array: Callable[[], NumArray],
                    subscripts: list[Callable[[], Decimal]]) -> Callable[[Decimal], None]:
     """A[I]=value or A[I,J]=value as one closure: the array, then the subscripts, then the
     element, written in place as ``NumArray.set`` does."""
-    small = _SMALL
-    if len(subscripts) != 1:
-        i, j = subscripts
+    if len(subscripts) == 1:
+        i = subscripts[0]
 
-        def set_element2(value: Decimal) -> None:
+        def set_element(value: Decimal) -> None:
             a = array()
-            a.cells[place(a, i(), j())] = value
-        return set_element2
-    i = subscripts[0]
+            a.cells[place(a, i())] = value
+        return set_element
+    i, j = subscripts
 
-    def set_element(value: Decimal) -> None:
+    def set_element2(value: Decimal) -> None:
         a = array()
-        v = i()
-        r = small.get(v)
-        if r is None:
-            r = subscript(v)
-        if not 1 <= r <= a.work_rows:
-            raise BasicError(42)
-        a.cells[(r - 1) * a.work_cols] = value
-    return set_element
+        a.cells[place(a, i(), j())] = value
+    return set_element2
 
 
 class StrVar:
