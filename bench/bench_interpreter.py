@@ -13,6 +13,7 @@ adds the interpreter's top cProfile costs.
 from __future__ import annotations
 
 import argparse
+import compileall
 import cProfile
 import decimal
 import io
@@ -83,7 +84,10 @@ def command() -> list[str]:
 
 
 def cold_start(tries: int = 5) -> float:
-    """Best wall-clock seconds of ``hp9830 run`` on a 3-line program in a new process."""
+    """Best wall-clock seconds of ``hp9830 run`` on a 3-line program in a new process
+    (the package's bytecode written first, as an installed package has it: with
+    PYTHONDONTWRITEBYTECODE set, every start would otherwise compile every module)."""
+    compileall.compile_dir(str(Path(hp9830.__file__).parent), quiet=1)
     best = float("inf")
     with tempfile.TemporaryDirectory() as tmp:
         prog = Path(tmp) / "three.bas"
