@@ -97,6 +97,10 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
         return 19
     if _string_operand(text, pos):
         return 18                   # a string where a number belongs: PRINT "A"+B$, AND A$=
+    if re.match(r'(LET)?[A-Z][0-9]?(\[[^]]*\])?=[A-Z]\$', text) and pos > text.index("$"):
+        return 18                   # LET A=B$CC*D: a string variable in a number's place
+    if keyword in LIST_STATEMENTS and re.search(r"(^(PRINT|DISP)|[,;])[A-Z][0-9]\[", text[:pos + 1]):
+        return 8                    # PRINT A1[,2]: the simple variable A1, then no separator
     if re.match(r'(LET)?[A-Z][0-9]?(\[[^]]*\])?="', text) and pos > text.index('"'):
         return 6                    # X="A"-1: a quoted string is no numeric operand
     if re.match(r'(LET)?[A-Z]\$(\[[^]]*\])?=(?![A-Z]\$|")', text) and pos > text.index("="):
@@ -300,6 +304,8 @@ def _mat_error(text: str, pos: int, expected: set[str]) -> int | None:
     function or '(k)' is 15; an operator MAT has no form for is 31."""
     if "EQUAL" in expected and re.match(r"MAT[A-Z][0-9]?$", text[:pos]):
         return 30
+    if re.match(r"MAT[A-Z][0-9]", text) and pos > 4:
+        return 30                   # MAT A9=B/+C: a matrix is one letter, then '='
     if "NAME" in expected and not expected & {"NUMBER", "LPAR"}:
         return 26                   # MAT A=B+, MAT PRINT, MAT 3=A: no matrix name
     if "STAR" in expected or (re.match(r"MAT[A-Z]=", text) and pos < len(text)
@@ -351,7 +357,7 @@ def _def_error(text: str, pos: int, expected: set[str]) -> int:
         return 21
     if text[pos:pos + 1] == "$":
         return 18
-    if text[pos - 1:pos] == "(" and "NAME" in expected:
+    if text[pos - 1:pos] == "(" and "NAME" in expected and "=" not in text[:pos]:
         return 22
     if expected & OPERAND_START or pos >= len(text):
         return 6
