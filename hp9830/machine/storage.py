@@ -146,8 +146,10 @@ class StrVar:
 
     def substring(self, start: int | None, end: int | None) -> str:
         """A$[s] / A$[s,e] read (firmware probes control/string_slices, string_slices2):
-        s or e below 1 is ERROR 42; e below s-1 ERROR 72; e = s-1 the empty string; s past
-        the string's end + 1 ERROR 72; an e past the end (or the DIM) reads to the end."""
+        s or e below 1 is ERROR 42; e below s-1 ERROR 72; e = s-1 the empty string;
+        A$[s] with s past the string's end + 1 ERROR 72; A$[s,e] reads what the string
+        holds of s..e (an e past the end or the DIM reads to the end, an s past it the
+        empty string: string_ops)."""
         text = self.text()
         if start is None:
             return text
@@ -158,9 +160,11 @@ class StrVar:
                 raise BasicError(72)
             if end == start - 1:
                 return ""
+        if end is not None:             # B$[4,6] of an empty B$ is empty (string_ops)
+            return text[start - 1:end]
         if start > len(text) + 1:       # beyond the string as it stands (A$[70] of an empty
             raise BasicError(72)        # A$ of DIM 80, A$[7] of DIM 5)
-        return text[start - 1:end] if end is not None else text[start - 1:]
+        return text[start - 1:]
 
     def assign(self, value: str, start: int | None = None, end: int | None = None) -> None:
         """A$=..., A$[s]=..., A$[s,e]=...: s or e below 1 ERROR 42, e below s-1 ERROR 72,
