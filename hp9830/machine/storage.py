@@ -168,7 +168,7 @@ class StrVar:
 
     def assign(self, value: str, start: int | None = None, end: int | None = None) -> None:
         """A$=..., A$[s]=..., A$[s,e]=...: s or e below 1 ERROR 42, e below s-1 ERROR 72,
-        e = s-1 changes nothing, s past the end + 1 ERROR 73, e past the DIM or a result
+        s past the end + 1 ERROR 73, else e = s-1 changes nothing, e past the DIM or a result
         longer than the DIM ERROR 74; A$[s,e] is padded with blanks to its e-s+1
         characters, A$[s] ends the string with the value."""
         if start is None:
@@ -178,13 +178,12 @@ class StrVar:
             return
         if start < 1 or (end is not None and end < 1):
             raise BasicError(42)
-        if end is not None:
-            if end < start - 1:
-                raise BasicError(72)
-            if end == start - 1:
-                return
-        if start > len(self.text()) + 1:    # A$[9]="X" of an empty A$: ERROR 73
-            raise BasicError(73)
+        if end is not None and end < start - 1:
+            raise BasicError(72)
+        if start > len(self.text()) + 1:    # A$[9]="X" of an empty A$: ERROR 73, and
+            raise BasicError(73)            # B$[5,4]="X" of "AB" (probe string_far)
+        if end == start - 1:
+            return
         if end is not None and end > self.size:
             raise BasicError(74)
         text = self.text().ljust(start - 1)
