@@ -224,7 +224,7 @@ class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, Expre
 
     def def_stmt(self, _, _fn, name, param, body=None):
         if len(str(name)) != 1:
-            raise BasicError(21 if str(name)[1:].isdigit() else 15)
+            raise BasicError(15)     # DEF FNA0(X), DEF FNAB(X): FNA, then no "(" (ee_mutations10)
         if len(str(param)) != 1 and not str(param)[1:].isdigit():
             raise BasicError(22)
         return ast.Def(str(name), str(param), body)

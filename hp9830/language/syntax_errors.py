@@ -156,6 +156,10 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
     code = _statement_error(keyword, text, pos, expected, before)
     if code:
         return code
+    if keyword == "DEF" and re.match(r"DEFFN[A-Z][0-9]", text):
+        return 15                   # DEF FNA0(X)=X*2: FNA, then no '('
+    if re.search(r"FN[A-Z][0-9]", text[:pos]) and keyword != "DEF":
+        return 7                    # Y=FNA3(): FNA of the constant 3, then more
     if keyword == "DEF":
         if before is None and pos > 5:
             # DEF FNF(X)=X, : characters after a whole statement; DEF FNA(X))=X*2: no '='
