@@ -219,3 +219,19 @@ def test_products_are_rounded_half_up():
 ])
 def test_matrix_errors(lines, message):
     assert error_of(run(lines)) == message
+
+
+def test_mat_print_stops_at_the_first_element_never_set():
+    """tests/tape/data_files/d1 (genuine firmware): LOAD DATA of six values into E[8], then
+    MAT PRINT E prints the six rows and stops with ERROR 40 (the printer up to the LOAD
+    DATA of an empty file, which the firmware passes and the emulator stops at)."""
+    from hp9830.devices.cassette import CassetteDrive, TapeImage
+    from hp9830.devices.keyboard import Keyboard
+    from hp9830.runner import run_program
+    here = Path(__file__).parent / "tape"
+    drive = CassetteDrive(TapeImage.read(here / "blank.tape"))
+    d1 = here / "data_files" / "d1"
+    result = run_program(d1.with_suffix(".bas").read_text(),
+                         Keyboard.from_file(d1.with_suffix(".inputs")), tape=drive)
+    want = d1.with_suffix(".printer.txt").read_text().splitlines()
+    assert want[-1] == "E" and result.printer.splitlines() == want[:-1]

@@ -271,16 +271,21 @@ class PrintLayout:
         self._line = ""
         self._number_start = None
 
-    def mat_print(self, rows: list[list[str]], packed: bool) -> None:
-        """MAT PRINT of one matrix: see ``mat_print_lines``; lines go to ``emit``."""
+    def mat_print(self, rows: list[list[str | None]], packed: bool) -> bool:
+        """MAT PRINT of one matrix: see ``mat_print_lines``; lines go to ``emit``.  An
+        element never set (None) stops it there, the elements before it printed, and
+        False is returned (the caller's ERROR 40)."""
         sep = ";" if packed else ","
         for row in rows:
             for text in row:
+                if text is None:
+                    return False
                 self.number(text)
                 self.separator(sep)
             self.end(False)
             self._emit("")
         self._emit("")
+        return True
 
 
 def mat_print_lines(rows: list[list[str]], packed: bool) -> list[str]:

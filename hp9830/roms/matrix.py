@@ -58,10 +58,17 @@ class MatrixROM:
     def print(self, items) -> None:
         fmt = self.m.number_format
         for name, sep in items:
-            rows = self.array(name).rows_of_values(unset_error=40)
+            array = self.array(name)
+            cols = array.work_cols
+            cells = array.cells[:array.work_rows * cols]
             layout = self.m.printing_line()     # an open PRINT line is continued
-            texts = [[format_number(v, fmt) for v in row] for row in rows]
-            layout.mat_print(texts, packed=(sep == ";"))
+            # printed element by element: an element never set is ERROR 40 there, the
+            # rows before it on the paper (firmware probe tape/data_files: MAT PRINT of an
+            # 8-element E of which LOAD DATA set 6 prints six rows, then ERROR 40)
+            texts = [[None if v is None else format_number(v, fmt) for v in cells[r:r + cols]]
+                     for r in range(0, len(cells), cols)]
+            if not layout.mat_print(texts, packed=(sep == ";")):
+                raise BasicError(40)
             self.m.close_disp_line()
 
     def det(self, name: str) -> Decimal:
