@@ -93,7 +93,9 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
 * OFFSET also shifts the axes' crossing, start and a given end
   (``plot_scale_offset``: after OFFSET 20,20, XAXIS 0,10 runs from 2000 to 9999).
 * IPLOT is relative to the last PLOT/IPLOT target, even one off the paper, not
-  to where a LABEL or CPLOT left the pen (``plot_iplot_edges``).
+  to where a LABEL or CPLOT left the pen (``plot_iplot_edges``); after an axis, to
+  its start on the crossing, or with tics to the first tic past its end
+  (``plot_axis_iplot``).
 * RUN forgets the scale, the OFFSET, the character size and the carriage
   return's count (``run_reset``); the pen stays where and as it is.
 """
@@ -311,6 +313,10 @@ class Plotter9862A:
 
         self._move_to(*point(a0))
         self._set_pen(True)
+        # IPLOT goes on from the axis: its start, or, with tics, the first tic past the
+        # end (the one the ROM stepped to and stopped at), on the crossing, OFFSET
+        # included (firmware probe plot_axis_iplot)
+        base = a0
         if tic is not None:
             t = _dec(tic)
             p = along.units(a0)
@@ -328,6 +334,7 @@ class Plotter9862A:
                 # difference taken in 16 bits (so a tic running off below the paper of a
                 # reversed scale stops when the difference passes 32767)
                 if (t > 0 and int16(p_end - p) < 0) or (t < 0 and int16(p - p_end) < 0):
+                    base = a
                     break
                 # a tic from the third on at the unit of the one before: ERROR 82 (the
                 # second may repeat the first: rom_rules/run_sections, tic_spacing)
@@ -337,6 +344,7 @@ class Plotter9862A:
                 tic_mark(p)
         self._move_to(*point(a1))
         self._set_pen(False)
+        self.ux, self.uy = (base, c) if horizontal else (c, base)
 
     # ----- lettering -------------------------------------------------
     def label_params(self, height: Number | None = None, aspect: Number | None = None,

@@ -73,7 +73,7 @@ def label(machine, params: list[Decimal], spec, items) -> None:
     else:
         text = format_label(spec, [value() for _, value, _ in items])
         ends_open = False           # a FORMAT LABEL leaves the display as it was
-    if text and spec is None:
+    if spec is None:
         # the display shows the line being lettered, an open line (`;`) with what follows
         # (unless the display has shown something else since: plot_label_count)
         line = text.split("\n")[-1]
