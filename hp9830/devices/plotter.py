@@ -368,13 +368,15 @@ class Plotter9862A:
             angle, unit = (0 if angle_rad is None else angle_rad), "RAD"
         self.cell = CharacterCell.from_label(h, a, _dec(angle), d, unit)
 
-    def label(self, text: str, open_: bool = False) -> None:
+    def label(self, text: str, open_: bool = False, listed: bool = False) -> None:
         """LABEL list: draw ``text`` from the pen position, then CR LF unless ``open_``.
 
         Empty text is a LABEL without a list: it only sets the size (the
-        oracle's ``LABEL (*,2,2,0,1)`` moves nothing).
+        oracle's ``LABEL (*,2,2,0,1)`` moves nothing); with ``listed`` it is a list
+        of nothing to draw, which still ends with CR LF (``LABEL (*)""``:
+        ``plot_label_display_e``).
         """
-        if not text:
+        if not text and not listed:
             return
         self._settle()
         self._set_pen(False)

@@ -82,7 +82,7 @@ def label(machine, params: list[Decimal], spec, items) -> None:
             line = before + line
         machine.label_open_line = line if ends_open else ""
         machine.display.show(display_form(line))
-    p.label(text, open_=ends_open)
+    p.label(text, open_=ends_open, listed=bool(items))
 
 
 def letter_mode(machine, p: Plotter9862A) -> None:
