@@ -72,7 +72,10 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
   difference leaves 16 bits (23 tics for XAXIS 50,10 of SCALE 100,0), or,
   running off past 9999, until p itself leaves 16 bits: ERROR 81.  A tic off the
   paper is drawn at the edge and the pen goes up after it, for the rest of the
-  axis.  A tic from the third on at the same unit as the one before is ERROR 82
+  axis; off means below 0 or from 10000 up before rounding, and the default start
+  is the paper's edge taken back to user units, (0 - base)/factor, which can fall
+  just below 0 (then the pen goes up after the first tic: ``plot_mix_5`` .. ``_7``).
+  A tic from the third on at the same unit as the one before is ERROR 82
   (spacings of 0.5 to 0.9 units stop there, 0.99 does not; the second tic may
   repeat the first), the pen left down.
 * Characters: see ``lettering`` (space and line vectors in whole units, strokes
@@ -266,6 +269,12 @@ class Plotter9862A:
             self._set_pen(code % 2 == 0)
 
     # ----- axes ------------------------------------------------------
+    def _paper_start(self, along: AxisScale) -> Decimal:
+        """An axis's default start: the paper's edge 0 taken back to user units,
+        (0 - base)/factor in the machine's arithmetic (a unit's last digit from the
+        scale's minimum, which may put it just off the paper: plot_mix_5 .. _7)."""
+        return self.arith.div(self.arith.sub(Decimal(0), along.base), along.factor)
+
     def xaxis(self, y: Number, tic: Number | None = None,
               start: Number | None = None, end: Number | None = None) -> None:
         """XAXIS y[,tic[,start,end]]: horizontal axis crossing at y."""
@@ -283,7 +292,7 @@ class Plotter9862A:
         along, across = (sx, sy) if horizontal else (sy, sx)
         o_along, o_across = (self.ox, self.oy) if horizontal else (self.oy, self.ox)
         c = self.arith.add(_dec(cross), o_across)
-        a0 = self.arith.add(along.lo if start is None else _dec(start), o_along)
+        a0 = self.arith.add(self._paper_start(along) if start is None else _dec(start), o_along)
         # the default end is the scale's maximum, not shifted by the OFFSET: the paper's
         # far edge (rom_rules/run_sections_more)
         a1 = along.hi if end is None else self.arith.add(_dec(end), o_along)
@@ -300,7 +309,7 @@ class Plotter9862A:
             p = clip(along.units(a))[0]
             return (p, pc) if horizontal else (pc, p)
 
-        def tic_mark(p: int) -> None:
+        def tic_mark(p: int, a: Decimal) -> None:
             # a half tic that would leave the paper is not drawn (plot_axis_edges); after
             # a tic off the paper (drawn at the edge) the pen goes up (rom_rules/axis_*)
             x, y = self.x, self.y
@@ -308,7 +317,7 @@ class Plotter9862A:
                 tx, ty = (x, y + d) if horizontal else (x + d, y)
                 if 0 <= tx <= FULL_SCALE and 0 <= ty <= FULL_SCALE:
                     self._move_to(tx, ty)
-            if not 0 <= p <= FULL_SCALE:
+            if not 0 <= p <= FULL_SCALE or edge(along, a)[1]:
                 self._set_pen(False)
 
         self._move_to(*point(a0))
@@ -320,7 +329,7 @@ class Plotter9862A:
         if tic is not None:
             t = _dec(tic)
             p = along.units(a0)
-            tic_mark(p)
+            tic_mark(p, a0)
             p_end = clip(along.units(a1))[0]
             a, k = a0, 0
             while True:
@@ -341,7 +350,7 @@ class Plotter9862A:
                 if k >= 2 and p == before:
                     raise BasicError(82)
                 self._move_to(*point(a))
-                tic_mark(p)
+                tic_mark(p, a)
         self._move_to(*point(a1))
         self._set_pen(False)
         self.ux, self.uy = (base, c) if horizontal else (c, base)
