@@ -12,6 +12,16 @@ from . import ast
 from .literals import number_literal
 
 
+class NotAnArray(BasicError):
+    """A subscript after a simple variable of a letter and a digit (``A1[2]``, ``A1(2)``):
+    the machine reads the variable whole, and the bracket is what cannot follow it.
+    ``position`` is the bracket's place in the statement's text."""
+
+    def __init__(self, position: int | None) -> None:
+        super().__init__(5)
+        self.position = position
+
+
 @v_args(inline=True)
 class ExpressionBuilder(Transformer):
     """Builder methods for expressions."""
@@ -24,7 +34,7 @@ class ExpressionBuilder(Transformer):
 
     def element(self, name, *subs):
         if len(str(name)) > 1:
-            raise BasicError(5)
+            raise NotAnArray(getattr(name, "end_pos", None))
         return ast.Element(str(name), tuple(subs))
 
     def paren(self, inner):

@@ -24,6 +24,7 @@ from . import ast
 from .advanced2_syntax import is_advanced2_statement, parse_advanced2
 from .cassette_syntax import is_cassette_statement, parse_cassette
 from .entry import MAX_LINE, split_line
+from .expression_builder import NotAnArray
 from .rom_builders import parse_command
 from .statement_builder import StatementBuilder
 from .syntax_errors import diagnose
@@ -149,11 +150,27 @@ def parse_statement(text: str) -> ast.Statement:
         tree = lark_parser().parse(text, start="start")
         return StatementBuilder().transform(tree)
     except VisitError as err:
+        if isinstance(err.orig_exc, NotAnArray) and err.orig_exc.position is not None:
+            raise BasicError(_after_operand_error(text, err.orig_exc.position)) from None
         if isinstance(err.orig_exc, BasicError):
             raise err.orig_exc from None
         raise err.orig_exc
     except UnexpectedInput as err:
         raise BasicError(diagnose(text, err, _parses, _prefix_error, _operand_error)) from None
+
+
+def _after_operand_error(text: str, position: int) -> int:
+    """The entry error of a statement whose complete operand is followed, at
+    ``position``, by something no operand may be followed by (the bracket after ``A1``):
+    the statement's own error for an unexpected item there, as for a variable name
+    (``X=A1[2]`` 7, ``PRINT A1[2]`` 8, ``IF A1[2]=0 THEN 10`` 24, ``X=SIN(A1[2])`` 16;
+    firmware probe tests/firmware/entry/ee_zeros_subscripts2)."""
+    unexpected = text[:position] + "Q" + text[position + 1:]
+    try:
+        lark_parser().parse(unexpected, start="start")
+    except UnexpectedInput as err:
+        return diagnose(unexpected, err, _parses, _prefix_error, _operand_error)
+    return 5
 
 
 def _operand(text: str):

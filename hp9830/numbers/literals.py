@@ -14,16 +14,27 @@ NUMBER_SYNTAX = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:E[+-]?[0-9]+)?"
 def constant(text: str) -> Decimal:
     """The value of a number written in the machine's syntax: 12 significant digits kept,
     the rest dropped.  ValueError if it is not such a number, OverflowError if its
-    exponent is outside -99..+99."""
+    exponent is outside -99..+99 where its leading digit stands -- for a zero too, as
+    the number reader takes it (``DATA 0E100`` is taken, ``0E-99``, ``0.0E-98`` and
+    ``0E101`` are ERROR 11: firmware probe tests/firmware/entry/ee_zeros_subscripts1)."""
     text = text.strip().upper()
     if not NUMBER_SYNTAX.fullmatch(text):
         raise ValueError(f"not a number: {text!r}")
-    exact = Decimal(text)
-    if not exact:
-        return ZERO
-    if not MIN_EXPONENT <= exact.adjusted() <= MAX_EXPONENT:
+    mantissa, _, exponent = text.lstrip("+-").partition("E")
+    whole, _, fraction = mantissa.partition(".")
+    if not MIN_EXPONENT <= int(exponent or 0) + _leading_place(whole.lstrip("0"), fraction) <= MAX_EXPONENT:
         raise OverflowError(text)
-    return truncate(exact)
+    exact = Decimal(text)
+    return truncate(exact) if exact else ZERO
+
+
+def _leading_place(whole: str, fraction: str) -> int:
+    """Where a number's leading digit stands, as a power of ten before its exponent: the
+    whole part's digits (leading zeros dropped), else the point less the fraction's
+    leading zeros -- all of them, for a zero (0.00 stands at -3)."""
+    if whole:
+        return len(whole) - 1
+    return -1 - (len(fraction) - len(fraction.lstrip("0")) if fraction.strip("0") else len(fraction))
 
 
 #: the errors of a malformed number: its exponent (none after the E, or its value outside
@@ -78,13 +89,7 @@ def scan_number(text: str) -> Decimal | None:
         if j == start:
             raise BasicError(EXPONENT_ERROR)
         written = exponent_sign * int(text[start:j])
-    # where the leading digit stands: the whole part's digits, else the point less the
-    # fraction's leading zeros (all of them, for a zero)
-    if whole:
-        lead = len(whole) - 1
-    else:
-        lead = -1 - (len(fraction) - len(fraction.lstrip("0")) if fraction.strip("0") else len(fraction))
-    if not MIN_EXPONENT <= written + lead <= MAX_EXPONENT:
+    if not MIN_EXPONENT <= written + _leading_place(whole, fraction) <= MAX_EXPONENT:
         raise BasicError(EXPONENT_ERROR)
     digits = (whole + fraction).lstrip("0")
     if not digits:
