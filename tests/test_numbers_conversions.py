@@ -93,6 +93,51 @@ def test_square_root_agrees_with_the_scaleb_routine(x: Decimal, context: Context
         assert square_root(x) == scaleb_square_root(x)
 
 
+def near_square(s: int, gap: int, odd: bool, low: int, e: int) -> Decimal:
+    """A radicand whose rounded, scaled register value lies ``gap`` below the square of
+    the 12-digit root s (a gap under 1000 is where the registers' last digits may leave
+    the exact root's)."""
+    r0 = max((s * s - gap) // (2 * 10 ** 12), 1)
+    m = 2 * r0 - low % 2 if odd else 20 * r0 - 10 + low % 20
+    m = min(max(m, 10 ** 11), 10 ** 12 - 1)
+    exponent = 2 * e + 1 if odd else 2 * e
+    return Decimal(m).scaleb(exponent - 11)
+
+
+roots = (st.integers(447213595500, 1414213562373)
+         | st.sampled_from([10 ** 12, 5 * 10 ** 11, 8 * 10 ** 11, 2 * 10 ** 11, 10 ** 12 + 2 * 10 ** 11])
+         .flatmap(lambda base: st.integers(base - 3000, base + 3000)))
+
+
+@settings(max_examples=3000, deadline=None)
+@given(roots, st.integers(-5, 3000) | st.integers(0, 10 ** 12), st.booleans(),
+       st.integers(0, 19), st.integers(-49, 49))
+def test_square_root_next_to_a_square_agrees_with_the_registers(s, gap, odd, low, e) -> None:
+    """Next to a square the one-step root gives way to the register routine."""
+    x = near_square(s, gap, odd, low, e)
+    with localcontext(WORKING):
+        assert square_root(x) == scaleb_square_root(x)
+
+
+@pytest.mark.parametrize("x", ["999999999998", "640000000008", "64.0000000008", "99.9999999996",
+                               "2.49999999998E-39"])
+def test_square_root_where_the_registers_leave_the_exact_root(x: str) -> None:
+    """Cases where the routine's last digits are not the exact root's of the rounded
+    radicand (found by the register routine; 640000000008 is 800000000000, where the
+    rounded radicand's root is 800000000004.99...)."""
+    with localcontext(WORKING):
+        got = square_root(Decimal(x))
+        assert got == scaleb_square_root(Decimal(x))
+        assert got != _exact_root_of_rounded(Decimal(x))
+
+
+def _exact_root_of_rounded(x: Decimal) -> Decimal:
+    e = x.adjusted()
+    m = int(_EXACT.scaleb(x, 11 - e))
+    t = ((m + 1) >> 1 if e & 1 else (m + 10) // 20) * 2 * 10 ** 12
+    return _EXACT.scaleb(Decimal(isqrt(t)), (e >> 1) - 11)
+
+
 @pytest.mark.parametrize("x", ["1", "4", "16", "1E-98", "1E99", "9.99999999999E99",
                                "1.0003913919E-26", "0.999999999999", "2", "1E200", "3E-201"])
 def test_square_root_edges(x: str) -> None:

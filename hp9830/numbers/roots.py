@@ -9,23 +9,31 @@ shifts R left one digit and moves the 5 one place right.  A remainder that becom
 zero ends the root at once (so exact squares come out exact).
 
 The root register has 12 digits, the first one zero, and the last two root digits lie
-beyond it: while they are found the subtrahend loses its 5 and then its counting digit,
-so the 11th and 12th digits of a long root are only approximately right
-(SQR(1.0003913919E-26) = 1.00019567685E-13 where the true root is 1.000195676...E-13
-...7684...).  The first ten digits are those of the exact integer square root, found
-here with ``math.isqrt``; the last two are computed as the registers do.
+beyond it: while they are found the subtrahend loses its 5 and then its counting digit.
+The first ten digits are those of the exact integer square root of the rounded radicand;
+the last two are computed as the registers do (``_register_tail``).
+
+The registers' shortened subtrahends take less than the exact ones, by at most c/2 units
+for the 11th digit (c <= 9 its count) and d^2/20 + 5c for the 12th, so their digits differ
+from the exact root's only where the exact remainder lies within a thousand units of the
+next square: with T the rounded radicand scaled to 12 root digits and Q = isqrt(T), the
+routine's root is Q whenever (Q+1)^2 - T > 1000 (``square_root``'s one-step case; the
+tests check it against the register routine near every kind of boundary).  The long root
+of 1.0003913919E-26 is 1.00019567685E-13 where the true root is 1.000195676...84...: the
+radicand was rounded first.
 """
 from __future__ import annotations
 
 from decimal import Decimal
-from math import isqrt
+from math import isqrt, sqrt
 
 from .errors import BasicError
 from .registers import FULL, scaleb as _scaleb
 from .value import QUANTUM, ZERO
 
-#: the register's capacity as a float (the last digits are worked out in floats)
-_FULL = float(FULL)
+#: within this many units of the next square the registers' last digits may differ from
+#: the exact root's (the bound is 9^2 + 100*9 = 981, see the module's docstring)
+_NEAR_SQUARE = 1000
 
 # The conversions multiply by powers of ten (``QUANTUM``): exact for these short values in
 # the thread's context (see ``registers``) and several times cheaper than scaleb.
@@ -38,47 +46,48 @@ def square_root(x: Decimal) -> Decimal:
     if x.is_signed():
         raise BasicError(52)
     e = x.adjusted()
-    exponent = e >> 1
     if -199 <= e <= 199:                # any product of two machine values
         m = int(x * QUANTUM[11 - e])
     else:
         m = int(_scaleb(x, 11 - e))
     # the radicand times five, shifted one digit (odd exponent) or two, rounded: R0 =
-    # (5m + 5) // 10 = (m + 1) // 2, or (5m + 50) // 100 = (m + 10) // 20
-    t = ((m + 1) >> 1 if e & 1 else (m + 10) // 20) * 200000000
-    # the first ten root digits (register positions 2-11): exact
-    q = isqrt(t)
-    r = t - q * q
-    if not r:                                   # exact: the routine stopped early
-        root = q * 100
-    else:
-        # the last two digits in floats: every quantity below is a whole number under
-        # 2^53 (r <= 100q < 10^12, b < 10^11), so each float operation is exact
-        r = float(r * 50)
-        b = float(q * 10)
-        # 11th digit: the marker 5 has left the register; the subtrahend is q*10 + count,
-        # so c subtractions take c*b + c(c-1)/2, each allowed while it leaves the rest
-        # positive
-        c = (r - 1.0) // b
-        if c > 9.0:
-            c = 9.0
-        taken = c * b + c * (c - 1.0) * 0.5
-        while c and taken >= r:
-            c -= 1.0
-            taken = c * b + c * (c - 1.0) * 0.5
-        r -= taken
-        x = b + c
-        if x == r:
-            root = int(x) * 10
-        else:
-            r *= 10.0                           # the shift out of the 12-digit register
-            if r >= _FULL:
-                r -= _FULL
-            # 12th digit: the counting digit is outside the register as well: subtrahend x
-            c = (r - 1.0) // x
-            if c > 9.0:
-                c = 9.0
-            root = int(x * 10.0 if r - c * x == x else x * 10.0 + c)
+    # (5m + 5) // 10 = (m + 1) // 2, or (5m + 50) // 100 = (m + 10) // 20; scaled so
+    # that its integer square root has the routine's 12 digits
+    t = ((m + 1) >> 1 if e & 1 else (m + 10) // 20) * 2000000000000
+    # the float root is off by far less than one unit (t < 2^81, so a relative error of
+    # 2^-52): it is isqrt(t) unless t is next to a square, which the test then finds
+    root = int(sqrt(t))
+    rest = t - root * root
+    if not 0 <= rest < (root << 1) + 1 - _NEAR_SQUARE:      # near a square: the registers
+        root = _register_tail(t // 10000)
     if -199 <= e <= 199:
-        return QUANTUM[exponent - 11] * root
-    return _scaleb(Decimal(root), exponent - 11)
+        return QUANTUM[(e >> 1) - 11] * root
+    return _scaleb(Decimal(root), (e >> 1) - 11)
+
+
+def _register_tail(t: int) -> int:
+    """The 12 root digits of the remainder register t as the routine finds them: the first
+    ten exact, the 11th with the marker 5 gone from the subtrahend, the 12th with its
+    counting digit gone too."""
+    q = isqrt(t)
+    r = (t - q * q) * 50
+    if not r:                                   # exact: the routine stopped early
+        return q * 100
+    b = q * 10
+    # 11th digit: the subtrahend is q*10 + count, so c subtractions take c*b + c(c-1)/2,
+    # each allowed while it leaves the rest positive
+    c = min((r - 1) // b, 9)
+    taken = c * b + (c * (c - 1) >> 1)
+    while c and taken >= r:
+        c -= 1
+        taken = c * b + (c * (c - 1) >> 1)
+    r -= taken
+    x = b + c
+    if x == r:
+        return x * 10
+    r = r * 10 % FULL                           # the shift out of the 12-digit register
+    # 12th digit: the counting digit is outside the register as well: subtrahend x
+    c = min((r - 1) // x, 9)
+    if r - c * x == x:
+        return x * 10
+    return x * 10 + c
