@@ -16,8 +16,11 @@ from ..numbers.errors import Recoverable
 #: below this magnitude integers are exact in 12 digits, and so is their difference
 SMALL_INTEGER = Decimal("1E11")
 SMALL_INTEGER_N = 10 ** 11
+#: a step before any loop ran (never used: ``seen`` is None then)
+ZERO_STEP = Decimal(0)
 from .errors import BasicError
-from .expressions import ExpressionCompiler
+from . import operations
+from .expressions import OPERATIONS, ExpressionCompiler
 from .formatting import NumberFormat
 from .memory import FOR_WORKSPACE_WORDS, STATEMENT_WORKSPACE_WORDS
 
@@ -32,6 +35,13 @@ def memory_overflow_at(position: int) -> BasicError:
     err = BasicError(2)
     err.position = position
     return err
+
+
+def _accumulates(name: str, value) -> bool:
+    """Whether ``name = value`` is ``name = name op operand`` for one of the four
+    operations (the left operand the variable itself, not in parentheses)."""
+    return (isinstance(value, ast.Binary) and value.op in OPERATIONS
+            and isinstance(value.left, ast.Var) and value.left.name == name)
 
 
 class Stop(Exception):
@@ -134,6 +144,12 @@ class Compiler:
         setters = [self.assigner(t) for t in st.targets]
         if len(setters) == 1:
             target = st.targets[0]
+            if isinstance(target, ast.Var) and _accumulates(target.name, st.value):
+                # X=X+..., X=X*...: the operation stores its result itself
+                return operations.accumulation(
+                    OPERATIONS[st.value.op], st.value.op == "-", target.name,
+                    self.x.operand(st.value.right), self.m.scalars, self.m.arith.recover,
+                    self.m.unset_scalars)
             if isinstance(target, ast.Var):         # the common X=...: no setter call
                 scalars, name, unset = self.m.scalars, target.name, self.m.unset_scalars
 
@@ -402,49 +418,65 @@ class Compiler:
         scalars, name = m.scalars, st.var
         frames = m.for_stack
         unit = m.arith
-        last: Decimal | None = None         # the value this NEXT stored last, if counted,
-        last_n = 0                          # and that value as a Python integer
+        # the counted loop this NEXT stepped last: its frame, the value it stored and that
+        # value as a Python integer, and the frame's fields (``seen`` is None when the
+        # last step was not counted)
+        seen: tuple | None = None
+        last: Decimal | None = None
+        last_n = stp_n = lim_n = 0
+        stp = ZERO_STEP
+        up = True
+        body = 0
 
         def next_loop() -> Optional[int]:
-            nonlocal last, last_n
-            if frames and frames[-1][0] == name:      # the innermost loop: no search
-                frame = frames[-1]
-            else:
-                for k in range(len(frames) - 1, -1, -1):
-                    if frames[k][0] == name:
-                        break
-                else:
-                    raise BasicError(48)
-                del frames[k + 1:]
-                frame = frames[k]
-            _, lim, stp, body, counted, lim_n, stp_n, up = frame
-            current = scalars[name]
-            if counted and current is last:
-                # an integer loop the body left alone: below 1E11 the firmware's sum and
-                # comparison are exact, so Decimal's sum and the integers' order agree
-                n = last_n + stp_n
-                if -SMALL_INTEGER_N < n < SMALL_INTEGER_N:
-                    scalars[name] = last = current + stp
-                    last_n = n
-                    if (n > lim_n) if up else (n < lim_n):
-                        frames.pop()
-                        return None
-                    return body
+            nonlocal seen, last, last_n, stp_n, lim_n, stp, up, body
             try:
-                value = add(current, stp)
+                if frames[-1] is seen and scalars[name] is last:
+                    # the same integer loop, its variable left alone by the body: below
+                    # 1E11 the firmware's sum and comparison are exact, so Decimal's sum
+                    # and the integers' order agree (|limit| < 1E11: a value that goes on
+                    # is in that range)
+                    n = last_n + stp_n
+                    if n <= lim_n if up else n >= lim_n:
+                        scalars[name] = last = last + stp
+                        last_n = n
+                        return body
+            except IndexError:
+                raise BasicError(48) from None
+            return general(next_frame())
+
+        def next_frame() -> tuple:
+            """The frame of this NEXT's variable, the loops begun inside it dropped."""
+            if frames[-1][0] == name:                   # the innermost loop: no search
+                return frames[-1]
+            for k in range(len(frames) - 1, -1, -1):
+                if frames[k][0] == name:
+                    del frames[k + 1:]
+                    return frames[k]
+            raise BasicError(48)
+
+        def general(frame: tuple) -> Optional[int]:
+            """One step the general way: the firmware's sum and comparison."""
+            nonlocal seen, last, last_n, stp_n, lim_n, stp, up, body
+            _, lim, step, target, counted, limit_n, step_n, upward = frame
+            current = scalars[name]
+            try:
+                value = add(current, step)
             except Recoverable as r:
                 value = unit.recover(r.code, r.value)
-            passed = compare(value, lim) * (1 if stp >= 0 else -1) > 0
+            passed = compare(value, lim) * (1 if step >= 0 else -1) > 0
             scalars[name] = value
-            last = None
+            seen = None
             if counted:
                 n = int(value)
                 if n == value and -SMALL_INTEGER_N < n < SMALL_INTEGER_N:
-                    last, last_n = value, n
+                    seen, last, last_n = frame, value, n
+                    stp, stp_n, lim_n, up, body = step, step_n, limit_n, upward, target
             if passed:
                 frames.pop()
+                seen = None
                 return None
-            return body
+            return target
         return next_loop
 
     def _stop(self, index, st) -> Op:

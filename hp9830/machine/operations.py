@@ -12,7 +12,7 @@ from __future__ import annotations
 from decimal import Decimal
 from typing import Callable, Union
 
-from ..numbers.arithmetic import mul
+from ..numbers.arithmetic import mul, multiplier
 from ..numbers.errors import BasicError, Recoverable
 
 Num = Callable[[], Decimal]
@@ -47,6 +47,8 @@ def operation(f: Binary, negate_right: bool, left: Operand, right: Operand,
         lkind, left = "expr", ("expr", reader(scalars, left))
     if rkind == "const":
         constant = -right[1] if negate_right else right[1]
+        if f is mul:                            # a product by a constant: its factor's
+            return function(multiplier(constant), left, scalars, recover)   # exponent once
         if lkind == "var":
             return _var_const(f, left[1], constant, scalars, recover)
         return _expr_const(f, left[1], constant, recover)
@@ -137,6 +139,29 @@ def _expr_expr(f: Binary, negate: bool, left: Num, right: Num, recover: Recover)
         except Recoverable as r:
             return recover(r.code, r.value)
     return expr_expr
+
+
+def accumulation(f: Binary, negate_right: bool, name: str, right: Operand,
+                 scalars: dict[str, Decimal], recover: Recover, unset: set[str]) -> Callable[[], None]:
+    """``X = X op right`` as one closure: X read in place (ERROR 40 when it holds
+    nothing), then the right operand, the result stored in X.  A BasicError leaves X with
+    its words and no new value, as the general assignment does."""
+    value = reader(scalars, right)
+
+    def accumulate() -> None:
+        try:
+            try:
+                a = scalars[name]
+            except KeyError:
+                raise BasicError(40) from None
+            try:
+                scalars[name] = f(a, -value() if negate_right else value())
+            except Recoverable as r:
+                scalars[name] = recover(r.code, r.value)
+        except BasicError:
+            unset.add(name)             # its room was made before the value
+            raise
+    return accumulate
 
 
 def function(f: Callable[[Decimal], Decimal], arg: Operand, scalars: dict[str, Decimal],

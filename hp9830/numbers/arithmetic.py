@@ -26,6 +26,7 @@ ERROR 103 with +-9.99999999999E99.
 from __future__ import annotations
 
 from decimal import ROUND_DOWN, ROUND_HALF_DOWN, ROUND_HALF_UP, Context, Decimal
+from typing import Callable
 
 from .errors import Recoverable
 from .registers import parts
@@ -140,6 +141,26 @@ def mul(a: Decimal, b: Decimal) -> Decimal:
     if e > a.adjusted() + b.adjusted():
         return _rounded_multiply(a, b)
     return r
+
+
+def multiplier(b: Decimal) -> Callable[[Decimal], Decimal]:
+    """``a -> mul(a, b)`` for a fixed factor b (a constant of the program), its exponent
+    looked at once."""
+    if not b:
+        return lambda a: ZERO
+    eb = b.adjusted()
+
+    def times(a: Decimal) -> Decimal:
+        if not a:
+            return ZERO
+        r = _cut_multiply(a, b)
+        e = r.adjusted()
+        if not -98 <= e <= 98:
+            return scaled_product(a, b)
+        if e > a.adjusted() + eb:
+            return _rounded_multiply(a, b)
+        return r
+    return times
 
 
 def scaled_product(a: Decimal, b: Decimal) -> Decimal:

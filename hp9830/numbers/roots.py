@@ -46,23 +46,28 @@ def square_root(x: Decimal) -> Decimal:
     if x.is_signed():
         raise BasicError(52)
     e = x.adjusted()
-    if -199 <= e <= 199:                # any product of two machine values
-        m = int(x * QUANTUM[11 - e])
-    else:
+    try:
+        m = int(x * QUANTUM[11 - e])        # any product of two machine values
+    except KeyError:
         m = int(_scaleb(x, 11 - e))
     # the radicand times five, shifted one digit (odd exponent) or two, rounded: R0 =
-    # (5m + 5) // 10 = (m + 1) // 2, or (5m + 50) // 100 = (m + 10) // 20; scaled so
-    # that its integer square root has the routine's 12 digits
-    t = ((m + 1) >> 1 if e & 1 else (m + 10) // 20) * 2000000000000
-    # the float root is off by far less than one unit (t < 2^81, so a relative error of
-    # 2^-52): it is isqrt(t) unless t is next to a square, which the test then finds
-    root = int(sqrt(t))
-    rest = t - root * root
-    if not 0 <= rest < (root << 1) + 1 - _NEAR_SQUARE:      # near a square: the registers
-        root = _register_tail(t // 10000)
-    if -199 <= e <= 199:
-        return QUANTUM[(e >> 1) - 11] * root
-    return _scaleb(Decimal(root), (e >> 1) - 11)
+    # (5m + 5) // 10 = (m + 1) // 2, or (5m + 50) // 100 = (m + 10) // 20; its root scaled
+    # to the routine's 12 digits is that of R0 * 2 * 10^12
+    r0 = (m + 1) >> 1 if e & 1 else (m + 10) // 20
+    # in floats the root is off by less than 3E-4 (r0 * 2E12 < 2^81, two roundings of
+    # 2^-53): a fraction between 0.001 and 0.999 makes int(root) the integer root and puts
+    # the next square more than a million units away
+    root = sqrt(r0 * 2E12)
+    whole = int(root)
+    if not 0.001 < root - whole < 0.999:     # next to a square: decided in integers
+        t = r0 * 2000000000000
+        whole = isqrt(t)
+        if t - whole * whole >= (whole << 1) + 1 - _NEAR_SQUARE:
+            whole = _register_tail(t // 10000)
+    try:
+        return QUANTUM[(e >> 1) - 11] * whole
+    except KeyError:
+        return _scaleb(Decimal(whole), (e >> 1) - 11)
 
 
 def _register_tail(t: int) -> int:
