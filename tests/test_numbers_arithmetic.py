@@ -75,6 +75,10 @@ def test_differences_and_ties(a, b, want) -> None:
 def test_a_carry_is_truncated() -> None:
     assert add(Decimal("9.99999999999"), Decimal("5E-11")) == Decimal(10)
     assert add(Decimal("-7.76337973891E22"), Decimal("-2.38773273748E22")) == Decimal("-1.01511124763E23")
+    # rounded at the larger operand's last digit first (firmware probe numbers3/a_carry)
+    assert add(Decimal("99999999999.4"), Decimal("1.5707963268")) == Decimal("100000000001")
+    assert add(Decimal("9.09226312099E6"), Decimal("9.07736880005E5")) == Decimal("1.00000000010E7")
+    assert sub(Decimal("-9.99999999435E52"), Decimal("5.84516411040E43")) == Decimal("-1.00000000002E53")
 
 
 def test_a_product_below_ten_is_truncated_one_from_ten_up_is_rounded() -> None:

@@ -5,11 +5,11 @@ chained cases of ``ar_guard``; each function returns a value of at most 12 digit
 no exponent limit (the caller checks the range).
 
 * **Sum and difference.**  The operand of smaller magnitude is aligned to the larger's
-  exponent; one 12 or more places down is dropped whole (``1.5+5E-12`` is 1.5).  A carry
-  out of the top digit is truncated (``-7.76337973891E22-2.38773273748E22`` is
-  -1.01511124763E23).  Otherwise the exact result is rounded *at the larger operand's
-  last digit* and only then normalised, so a cancellation shifts in zeros
-  (``1-0.999999999999`` is 0).  A sum rounds half up; a difference rounds a tie towards
+  exponent; one 12 or more places down is dropped whole (``1.5+5E-12`` is 1.5).  The
+  exact result is rounded *at the larger operand's last digit* and only then normalised,
+  so a cancellation shifts in zeros (``1-0.999999999999`` is 0) and a carry out of the
+  top digit truncates the rounded sum (``-7.76337973891E22-2.38773273748E22`` is
+  -1.01511124763E23, ``99999999999.4+1.5707963268`` is 100000000001).  A sum rounds half up; a difference rounds a tie towards
   zero (``2-1.5E-11`` is 1.99999999998), as nine's-complement subtraction does.
 * **Product.**  The mantissa product (two 12-digit mantissas) is rounded half up on its
   13th digit when it reaches 10, and truncated to 12 digits when it is below 10:
@@ -111,9 +111,6 @@ def _aligned(a: Decimal, b: Decimal, ea: int, eb: int) -> Decimal:
     if ea - eb >= 12:
         return a
     s = a + b
-    if s.adjusted() > ea:
-        s = s.quantize(QUANTUM[ea - 10], ROUND_DOWN)
-        return _out_of_range(s) if ea > 98 else s
     r = s.quantize(QUANTUM[ea - 11], ROUND_HALF_UP if a.is_signed() == b.is_signed() else ROUND_HALF_DOWN)
     if not r:
         return ZERO

@@ -17,7 +17,9 @@ and a vector rotation in 12-digit registers.
   tan b = y / x with the machine's quotient; an angle below 1E-6 is its own tangent.
 * **Results.**  TAN is that ratio (or its reciprocal) with the quadrant's sign; SIN is
   t / SQR(t*t + 1) with the machine's operations (clipped to +-1); COS(x) is SIN(x + 1.5707963268) with x in
-  radians; TAN at a pole gives 9.99999999999E99 with the sign the quadrant gives
+  radians (the sum rounded as the machine adds), but 1 for a radian angle of 1E11 or
+  more in magnitude, whose twelve digits hold no fraction (COS(99999999999.9) is
+  SIN(100000000001.5), COS(1E11) and COS(-1E13) are 1, also after DEG or GRAD); TAN at a pole gives 9.99999999999E99 with the sign the quadrant gives
   (TAN(90) and TAN(270) in DEG are positive, TAN(-90) negative), and no error.
 * **ATN** runs the rotation the other way (vectoring): from x = 1 and y = the argument
   (its reciprocal above 1, the result then taken from the quarter turn), y loses x as
@@ -165,6 +167,8 @@ def cosine(x: Decimal, unit: str) -> Decimal:
             raise Recoverable(r.code, _circular(add(r.value, QUARTER), "RAD", tangent=False)) from None
     else:
         radians = x
+    if radians.adjusted() >= 11:      # an angle with no fraction digits: the quarter turn
+        return ONE                    # is not added, the cosine is that of 0
     return _circular(add(radians, QUARTER), "RAD", tangent=False)
 
 

@@ -9,7 +9,7 @@ way (``PRINT EXP(-300);EXP(231)``: ERROR 101, then ERROR 100 and the halt).
 """
 from __future__ import annotations
 
-from decimal import ROUND_FLOOR, ROUND_HALF_UP, Decimal
+from decimal import ROUND_FLOOR, Decimal
 
 from . import functions
 from .arithmetic import add as _add, div as _div, mul as _mul
@@ -18,8 +18,8 @@ from .value import ONE, ZERO
 
 #: frac(PI/2): the power-on state of RND
 RND_SEED = Decimal("0.5707963268")
-_RND_FACTOR = Decimal(841)
-_RND_PLACE = Decimal("1E-10")
+#: the generator multiplies by 29 twice (841 = 29 * 29)
+_RND_ROOT = Decimal(29)
 
 
 class ArithmeticUnit:
@@ -121,23 +121,31 @@ class ArithmeticUnit:
 
     # -- RND ---------------------------------------------------------------------------
     def rnd(self, x: Decimal) -> Decimal:
-        """x <- frac(841 x) from the power-on seed frac(PI/2), kept to ten decimals.
+        """x <- frac(29 frac(29 x)) from the power-on seed frac(PI/2).
 
+        Each step is the machine's own product (12 digits: rounded from 10 up, else
+        truncated) and the machine's difference y - INT(y), rounded at INT(y)'s last
+        digit; a state of ten decimals stays exact, so the sequence is frac(841 x).
         RND(-s) starts again from s itself, negative: the fraction is taken downwards, so
-        RND(-0.3) is 0.7 and RND(-123.456) 0.504 (firmware probe ``numbers2/r_seeds``).  A
-        product past the range is ERROR 100 and its substitute becomes the state
-        (RND(-9.99999999999E99) is -9.99999999999E99, and so is each RND after it).  The
-        firmware's low digits for a seed of eleven or twelve digits are not modelled."""
+        RND(-0.3) is 0.7 and RND(-123.456) 0.504 (firmware probe ``numbers2/r_seeds``); a
+        seed of eleven or twelve digits loses its low digits in the two 12-digit products
+        (RND(-0.333333333333) is 0.6666666657; RND(-0.999999999999) is 0, 29 times it
+        rounding to 29, and so is RND(-1E-13), whose first fraction rounds to 1; probes
+        ``numbers3/r_rnd2``, ``numbers3/r_seeds2``).  A product past
+        the range is ERROR 100 and its substitute becomes the state
+        (RND(-9.99999999999E99) is -9.99999999999E99, and so is each RND after it)."""
         if x < 0:
             self.rnd_state = x
-        product = _RND_FACTOR * self.rnd_state
-        if product.adjusted() > 99:
-            self.rnd_state = functions.huge(product < 0)
-            return self.recover(100, self.rnd_state)
-        frac = product - product.to_integral_value(rounding=ROUND_FLOOR)
-        frac = frac.quantize(_RND_PLACE, rounding=ROUND_HALF_UP)
-        self.rnd_state = frac if frac and frac < ONE else ZERO
-        return self.rnd_state
+        state = self.rnd_state
+        for _ in range(2):
+            try:
+                y = _mul(_RND_ROOT, state)
+            except Recoverable as r:
+                self.rnd_state = r.value
+                return self.recover(r.code, r.value)
+            state = _add(y, -y.to_integral_value(rounding=ROUND_FLOOR)) if y else ZERO
+        self.rnd_state = state
+        return state
 
 
 #: the name the rest of the machine knows the unit by
