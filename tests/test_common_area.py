@@ -62,3 +62,36 @@ def test_the_area_is_the_typed_com_line_and_scratch_empties_it():
     assert check_common(m, parse_program("10 COM A$[20]\n20 END\n").ordered()).code == 34
     m.scratch()
     assert m.common == [] and check_common(m, parse_program("10 COM A\n20 END\n").ordered()).code == 34
+
+
+def _listed_free_words(display: list[str]) -> list[str]:
+    """The number shown after each LIST typed at the keyboard."""
+    out, after = [], False
+    for state in display:
+        if state.strip() == "LIST":
+            after = True
+        elif after and state.strip():
+            out.append(state.strip())
+            after = False
+    return out
+
+
+def test_the_common_block_holds_its_data_words_and_is_error_34_by_them():
+    """c3 (genuine firmware, ``com.tape``'s sister ``c3.tape``: files 0-7 the programs
+    ``c3/r0.bas`` .. ``r7.bas``): the main program's ``COM A[3],B$[4],C,D`` lays out 25
+    data words (14 + 3 + 4 + 4).  LIST after LOAD shows the program's words and those 25
+    taken, after RUN two words more for each COM name (``COM X,Y,Z,W,V`` still holds all
+    25), after an ERROR 34 the 25 alone.  ``E[7]`` (30 data words) and ``A$[20],F[4]`` (29)
+    are ERROR 34 though their 32 and 33 words with names would fit the 33 of the area;
+    the arrays and strings of a program that stopped there are ERROR 41 when typed.
+    ``COM X,Y,Z,W,V`` reads the block's words as numbers laid out otherwise (X from A's
+    header and A[1], ...): those lines, and the values a later RUN finds after it, are
+    not modelled and are left out."""
+    drive = CassetteDrive(TapeImage.read(COM / "c3.tape"))
+    result = run_program((COM / "c3.bas").read_text(), Keyboard.from_file(COM / "c3.inputs"), tape=drive)
+    firmware = (COM / "c3.display.txt").read_text().splitlines()
+    assert _listed_free_words(result.display) == _listed_free_words(firmware)
+    errors = [s for s in result.display if s.startswith("ERROR 34")]
+    assert errors == [s for s in firmware if s.startswith("ERROR 34")]
+    want = (COM / "c3.printer.txt").read_text().splitlines()
+    assert result.printer.splitlines()[:39] == want[:39]

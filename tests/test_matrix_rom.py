@@ -234,4 +234,26 @@ def test_mat_print_stops_at_the_first_element_never_set():
     result = run_program(d1.with_suffix(".bas").read_text(),
                          Keyboard.from_file(d1.with_suffix(".inputs")), tape=drive)
     want = d1.with_suffix(".printer.txt").read_text().splitlines()
-    assert want[-1] == "E" and result.printer.splitlines() == want[:-1]
+    assert want[-1] == "E" and result.printer.splitlines() == want
+
+
+def test_load_data_of_a_file_never_written_loads_nothing():
+    """tests/tape/data_files/d2 (genuine firmware): LOAD DATA of files marked but never
+    written goes on with the arrays as they were; more values than the array ERROR 60;
+    the printer up to the TLIST that ended the firmware's run with ERROR 58."""
+    from hp9830.devices.cassette import CassetteDrive, TapeImage
+    from hp9830.devices.keyboard import Keyboard
+    from hp9830.runner import run_program
+    here = Path(__file__).parent / "tape"
+    drive = CassetteDrive(TapeImage.read(here / "blank.tape"))
+    d2 = here / "data_files" / "d2"
+    result = run_program(d2.with_suffix(".bas").read_text(),
+                         Keyboard.from_file(d2.with_suffix(".inputs")), tape=drive)
+    want = d2.with_suffix(".printer.txt").read_text().splitlines()
+    k = want.index("K")
+    assert result.printer.splitlines()[:k + 1] == want[:k + 1]
+
+    def errors(states):
+        return [s for i, s in enumerate(states) if s.startswith("ERROR") and (i == 0 or states[i - 1] != s)]
+    firmware = errors(d2.with_suffix(".display.txt").read_text().splitlines())
+    assert firmware[-1] == "ERROR 58 IN LINE 920" and errors(result.display) == firmware[:-1]

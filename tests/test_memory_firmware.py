@@ -89,3 +89,21 @@ def test_a_run_holds_its_strings_and_the_default_arrays_and_no_word_for_dfc() ->
     result = run_program(source, Keyboard.from_lines(["@TYPE LIST 9999"]))
     assert after_run(21) == 14031
     assert result.display[-1] == str(after_run(21))
+
+
+RUNAWAY = Path(__file__).parent / "firmware" / "memory" / "runaway"
+
+
+def test_runaway_gosub_depths_against_the_firmware() -> None:
+    """firmware/memory/runaway/rw1: the depth each runaway GOSUB segment reaches.  The plain
+    loop, the one through an IF and the one through a FOR match the firmware; a GOSUB k OF
+    stops at the depth of the plain GOSUB before it (the other segments: README)."""
+    from hp9830.devices.keyboard import Keyboard
+    from hp9830.runner import run_program
+    result = run_program((RUNAWAY / "rw1.bas").read_text(), Keyboard.from_file(RUNAWAY / "rw1.inputs"))
+    got = result.printer.splitlines()[:10]
+    want = (RUNAWAY / "rw1.printer.txt").read_text().splitlines()[:10]
+    assert [got[k] for k in (0, 2, 3)] == [want[k] for k in (0, 2, 3)]
+    assert want[6] == want[5] and got[6] == got[5]
+    errors = [s for s in result.display if s.startswith("ERROR 2 IN LINE 710")]
+    assert errors

@@ -157,6 +157,7 @@ class Commands:
     def scratch(self) -> None:
         self.common.clear()
         self.common_names = []
+        self.common_held_words = 0
         self.program.common_area = []
         self.program.lines.clear()
         self.lines = []

@@ -42,11 +42,21 @@ def com_out_of_place(lines: Iterable[ast.Line]) -> BasicError | None:
 # after a main program's ``COM A,B`` with A=7, B=8, LOAD 0 of a program with ``COM A,B``
 # prints 7 8 when RUN, and again after RUN; ``COM B,A`` takes B from the first place and A
 # from the second; ``COM A`` alone leaves the second place as it was; a program without COM
-# has no A (ERROR 40) and leaves the area alone).  A program whose COM items take more words
-# than the area holds is ERROR 34 in the COM line when RUN prepares it, and the area stays
-# (``COM A[3],B$[4]`` over two simple variables; ``A[4]`` or ``B$[5]`` over ``A[3],B$[4],C``;
-# any COM of a program loaded after SCRATCH); a COM string is empty when the run starts.
+# has no A (ERROR 40) and leaves the area alone); a COM string is empty when the run starts.
+#
+# The area is a block of data words: a variable's value words without the two words that
+# name it (a simple variable 4, an array 2 + 4 a cell, a string 1 + 1 for two characters;
+# the names are made by each RUN).  From the first RUN that binds it the block stays
+# taken, after LOAD, after an error, while a later program's COM items use less of it
+# (firmware probe tests/tape/com/c3: the free words LIST shows after LOAD are the
+# program's and the 25 data words of ``A[3],B$[4],C,D``; after RUN of ``COM X,Y,Z,W,V``
+# the 25 words and two a name).  A program whose COM items take more data words than the
+# block is ERROR 34 in the COM line when RUN prepares it, and the area stays: ``E[7]``
+# (30 data words, 32 with its name) over ``A[3],B$[4],C,D`` (25, 33 with names) is
+# ERROR 34; ``A[4]`` or ``B$[5]`` over ``A[3],B$[4],C``; any COM after SCRATCH.
 COM_MISMATCH = 34
+#: the words of a variable's name, made by RUN beside the area's data words
+NAME_WORDS = 2
 
 
 def com_items(lines: Iterable[ast.Line]) -> list[tuple[int, ast.DimItem]]:
@@ -75,6 +85,34 @@ def item_words(item: ast.DimItem) -> int:
     return stored_variable_words(0, (), [cells])
 
 
+def item_data_words(item: ast.DimItem) -> int:
+    """The data words a COM item takes in the common area (its words but its name's)."""
+    return item_words(item) - NAME_WORDS
+
+
+def area_words(machine) -> int:
+    """The data words of the common area the typed COM line laid out."""
+    return sum(item_data_words(item) for item in machine.program.common_area)
+
+
+def update_held_words(machine) -> None:
+    """What the common area holds beyond the variables bound to it now
+    (``machine.common_held_words``, taken off the free words): the whole block once a
+    RUN has bound it, less the data words of the COM variables the run made."""
+    if not machine.common:
+        machine.common_held_words = 0
+        return
+    bound = 0
+    for name, (family, cells) in machine.common_names:
+        if family == "simple":
+            bound += stored_variable_words(1) - NAME_WORDS
+        elif family == "array" and name in machine.arrays:
+            bound += stored_variable_words(0, [cells]) - NAME_WORDS
+        elif family == "string" and name in machine.strings:
+            bound += stored_variable_words(0, (), [cells]) - NAME_WORDS
+    machine.common_held_words = max(0, area_words(machine) - bound)
+
+
 def keep_common(machine) -> None:
     """Copy the values of the variables the last RUN bound to the common area into it
     (before LOAD or RUN clears the variables); a place whose variable is gone stays."""
@@ -89,14 +127,15 @@ def keep_common(machine) -> None:
         if place < len(machine.common):
             machine.common[place] = (kind, value)
     machine.common_names = []
+    update_held_words(machine)
 
 
 def check_common(machine, lines: Iterable[ast.Line]) -> BasicError | None:
-    """ERROR 34 in the COM line whose items run past the words of the common area."""
-    room = sum(item_words(item) for item in machine.program.common_area)
+    """ERROR 34 in the COM line whose items run past the data words of the common area."""
+    room = area_words(machine)
     used = 0
     for number, item in com_items(lines):
-        used += item_words(item)
+        used += item_data_words(item)
         if used > room:
             return BasicError(COM_MISMATCH, number)
     return None
@@ -121,3 +160,4 @@ def bind_common(machine, lines: Iterable[ast.Line]) -> None:
         elif kind[0] == "array":
             machine.arrays[item.name].cells[:] = value
     machine.common_names = names
+    update_held_words(machine)

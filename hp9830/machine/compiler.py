@@ -344,6 +344,9 @@ class Compiler:
     def computed(self, st, gosub: bool, index: int) -> Op:
         selector = self.x.number(st.target)
         targets = [self.target(n) for n in st.lines]
+        # GOSUB k OF runs out of memory as GOSUB does (probe tests/firmware/memory/runaway:
+        # a runaway through GOSUB 1 OF 710 stops in line 710 at the same depth)
+        rooms = [STATEMENT_WORKSPACE_WORDS if self.needs_workspace(n) else 0 for n in st.lines]
         m = self.m
 
         def computed_jump() -> Optional[int]:
@@ -353,6 +356,8 @@ class Compiler:
             dest = targets[k - 1]()
             if gosub:
                 m.gosub_stack.append(index + 1)
+                if m.free_words() < rooms[k - 1]:
+                    raise memory_overflow_at(dest)
             return dest
         return computed_jump
 

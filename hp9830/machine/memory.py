@@ -334,7 +334,7 @@ def free_words_running(machine, program_words_: int) -> int:
     return (EMPTY_FREE_WORDS - program_words_
             - stored_variable_words(scalar_count(machine), arrays, strings)
             - GOSUB_ENTRY_WORDS * len(machine.gosub_stack)
-            - FOR_FRAME_WORDS * len(machine.for_stack))
+            - FOR_FRAME_WORDS * len(machine.for_stack) - machine.common_held_words)
 
 
 def free_words_after_run(machine) -> int:
@@ -346,7 +346,8 @@ def free_words_after_run(machine) -> int:
     # a binary program (LOAD BIN) is left out: what it takes is not settled (a 6-word
     # one took 2 words beside a program, 5 after SCRATCH, tests/tape/binary)
     return (EMPTY_FREE_WORDS - stored_program_words(lines) - function_key_words(machine)
-            - stored_variable_words(scalar_count(machine), arrays, strings) - named_function_words(machine))
+            - stored_variable_words(scalar_count(machine), arrays, strings) - named_function_words(machine)
+            - getattr(machine, "common_held_words", 0))
 
 
 def scalar_count(machine) -> int:

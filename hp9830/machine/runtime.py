@@ -94,6 +94,8 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         #: a run CONT n started after a preparation error: nothing was allocated
         self.unallocated = False
         self.common_names: list[tuple] = []
+        #: the common area's data words not held by the variables bound to it now
+        self.common_held_words = 0
         self.arrays: dict[str, NumArray] = {}
         self.strings: dict[str, StrVar] = {}
         self.gosub_stack: list[int] = []
@@ -176,9 +178,11 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
                 err.line = None
             self.prerun_error = err
             self.plain_ops = []
-            self.lines = []                 # nothing was allocated for the run
+            self.lines = []                 # nothing was allocated for the run: an array
+            self.unallocated = True         # or string typed at the keyboard is ERROR 41 (tape/com/c3)
             self.arrays.clear()
             self.strings.clear()
+            self.unset_scalars.clear()
         else:
             self.declare_implicit()
             bind_common(self, self.lines)

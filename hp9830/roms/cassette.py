@@ -170,7 +170,9 @@ def execute(m, st: CassetteStatement, args) -> None:
         d.write(n, tape.DATA_FILE, data_words(m, st.arrays))
     elif kw == "LOAD" and kind == "DATA":
         n = number()
-        f = d.read(n, tape.DATA_FILE)
+        # a file marked but never written holds no words: nothing is loaded and the
+        # run goes on (firmware probe tests/tape/data_files/d2)
+        f = d.read(n, (tape.DATA_FILE, tape.NULL_FILE))
         put_data(m, st.arrays, f.words)
     elif kw == "STORE" and kind == "KEY":
         n = number()

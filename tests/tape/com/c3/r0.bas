@@ -1,0 +1,3 @@
+10 COM A[3],B$[4],C,D
+20 FLOAT 11
+30 END

@@ -1,0 +1,3 @@
+10 COM E[7]
+20 FLOAT 11
+30 END
