@@ -201,7 +201,7 @@ def test_far_off_paper_label_renders_without_error(tmp_path):
     p = Plotter9862A()
     p.label_params(10, 0.2, 0, 0.1)
     p.cplot(-1, 1)
-    p.label("X" * 200)
+    p.label("X" * 200, open_=True)   # no return: 200 spaces are ERROR 81
     p.write(tmp_path)
     assert Image.open(tmp_path / "plot.png").size == (1500, 1000)
 

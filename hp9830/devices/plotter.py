@@ -83,7 +83,10 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
   LABEL stays in force for LABEL, CPLOT and LETTER.  The carriage return goes
   back over the characters drawn since the last one, whatever moved the pen in
   between (an open LABEL line, LETTER keys, CPLOT); LETTER's arrow keys move
-  without counting.  Relative moves are recorded as sent beyond 9999
+  without counting.  It is one relative move in 16 bits: n·S beyond them is ERROR 81,
+  the sum with the line wraps, a component from 10000 up is sent as 9999 (``_cr_lf``).
+  A LABEL (*) line is built in the display buffer PRINT and DISP use, so its zones
+  count from what an open DISP or PRINT line holds (``roms/plotter.label_line``).  Relative moves are recorded as sent beyond 9999
   (``plot_label_format`` has moves at x = 10667) but stop at 0 on each axis, as
   the plotter (GO9800's 9862A, the oracle's recorder) does; the renderer clips
   the rest at the paper edge.  Not modelled: that plotter's pen-colour escape (a pen-up
@@ -411,11 +414,22 @@ class Plotter9862A:
         self._line_spaces += 1
 
     def _cr_lf(self) -> None:
-        """Carriage return (n rounded spaces back) and line feed (one rounded line)."""
+        """Carriage return (n rounded spaces back) and line feed (one rounded line), one
+        relative move in the ROM's 16-bit arithmetic.
+
+        n·S beyond 16 bits is ERROR 81, the pen up after the last character (40
+        characters of 833 units); the sum with the line wraps in 16 bits without an
+        error (55 characters of (-589, 589) at 135° go back 32984 units, sent as
+        -32552), and a component from 10000 up is sent as 9999 (the ROM's largest
+        plotter unit): 21 spaces of 833 at 180° go forward 9999 (firmware probes
+        ``label_cr_columns``, ``label_cr_buffer``)."""
         (sx, sy), (lx, ly) = self.cell.space, self.cell.line
         n = self._line_spaces
         self._set_pen(False)
-        self._move_by(-lx - n * sx, -ly - n * sy)
+        if abs(n * sx) > INT16_MAX or abs(n * sy) > INT16_MAX:
+            raise BasicError(81)
+        dx, dy = (min(int16(-d - n * s), FULL_SCALE) for d, s in ((lx, sx), (ly, sy)))
+        self._move_by(dx, dy)
         self._line_spaces = 0
 
     def cplot(self, cx: Number, cy: Number) -> None:
@@ -458,6 +472,11 @@ class Plotter9862A:
             self._draw_char(" ")
         else:
             for ch in key:
+                # the keys of codes 96 and 123-126 (` { | } ~) draw nothing in LETTER mode,
+                # the lower-case letters draw (as their capitals); LABEL draws them all
+                # (firmware probe rom_rules/letter_codes)
+                if ch == "`" or "{" <= ch <= "~":
+                    continue
                 self._draw_char(ch)
 
     # ----- paper and output ------------------------------------------

@@ -55,34 +55,57 @@ def label(machine, params: list[Decimal], spec, items) -> None:
         distortion = params[3] if len(params) > 3 else None
         p.label_params(height=height, aspect=aspect, distortion=distortion,
                        angle=angle, unit=machine.arith.angle)
-    if spec is None or (items and not spec.has_field):
+    if spec is None:
+        text, ends_open = label_line(machine, items)
+    elif items and not spec.has_field:
+        # through a FORMAT with no numeric field: its literals, then the list as PRINT
+        # lays it out from a fresh buffer, which the display shows, as WRITE does
+        # (plot_label_string_format; tests/firmware/writing/write_no_field)
         lines: list[str] = []
         layout = PrintLayout(width=72, emit=lines.append)
-        ends_open = machine.place_items(layout, items)
-        layout.end(ends_open)
-        # laid out as PRINT would (72 columns), but the plotter's line does not break:
-        # the next item follows the padding blanks on the same line (plot_label_long)
+        layout.end(machine.place_items(layout, items))
         text = "".join(lines + ([layout.pending] if layout.pending else []))
-        if spec is not None:
-            # through a FORMAT with no numeric field: its literals, then the list as
-            # PRINT lays it out from a fresh buffer, which the display shows, as WRITE
-            # does (plot_label_string_format; tests/firmware/writing/write_no_field)
-            machine.display.show(display_form(text.split("\n")[-1]))
-            text = "\n".join(write_lines(spec, [])) + text
-            ends_open = False
+        machine.display.show(display_form(text.split("\n")[-1]))
+        text = "\n".join(write_lines(spec, [])) + text
+        ends_open = False
     else:
         text = format_label(spec, [value() for _, value, _ in items])
         ends_open = False           # a FORMAT LABEL leaves the display as it was
-    if spec is None:
-        # the display shows the line being lettered, an open line (`;`) with what follows
-        # (unless the display has shown something else since: plot_label_count)
-        line = text.split("\n")[-1]
-        before = getattr(machine, "label_open_line", "")
-        if "\n" not in text and before and machine.display.text == display_form(before)[:32].rstrip():
-            line = before + line
-        machine.label_open_line = line if ends_open else ""
-        machine.display.show(display_form(line))
     p.label(text, open_=ends_open, listed=bool(items))
+
+
+def label_line(machine, items) -> tuple[str, bool]:
+    """LABEL (*) list: the list laid out in the display buffer, the one PRINT and DISP
+    build their lines in, from the column a DISP, PRINT or LABEL left open (``;`` ``,``):
+    after ``LABEL "AB",`` ``DISP "XY";`` the next LABEL item stands in column 17 of the
+    buffer, and its ',' pads to column 30; after ``PRINT 1;`` one stands in column 6
+    (firmware probes rom_rules/label_cr_columns, label_cr_buffer).  The plotter gets the
+    characters the LABEL adds, padding included, the printer none; where the buffer's
+    line passes 72 columns it starts again, but the plotter's line does not break
+    (plot_label_long).  Returns the plotter's text and whether the line stays open."""
+    if not items:
+        # a LABEL without a list leaves an open line as it is, else shows an empty line
+        # (plot_label_display_a, _c, _g)
+        if not machine.disp_open:
+            machine.close_disp_line()
+            machine.display.show("")
+        return "", False
+    if not machine.disp_open:
+        machine.close_disp_line()
+    layout = machine.disp_layout
+    sent: list[str] = []
+    layout.route(72, lambda _: None, sent.append)
+    ends_open = machine.place_items(layout, items)
+    shown = layout.pending
+    if ends_open:
+        # the line is the LABEL's now: a PRINT line it continued stays open on the
+        # printer at END, as after a DISP (``PRINT "T";`` ``LABEL "U";`` ``END``)
+        machine.disp_open, machine.disp_owner = True, "label"
+    else:
+        layout.end(False)
+        machine.close_disp_line()
+    machine.display.show(shown)
+    return "".join(sent), ends_open
 
 
 def letter_mode(machine, p: Plotter9862A) -> None:
