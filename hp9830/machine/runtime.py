@@ -317,8 +317,11 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
                 pc = resume
 
     def _execute(self, pc: int) -> Halt:
-        ops, lines, arith = self.ops, self.lines, self.arith
-        count = len(ops)
+        lines, arith = self.lines, self.arith
+        count = len(self.ops)
+        # past the last statement a sentinel ends the run, so the loop asks no question
+        # of the position; statement numbers come from a range up to the next checkpoint
+        ops = [*self.ops, _program_end]
         started = pc
         deadline = self.deadline
         steps = self.steps
@@ -327,40 +330,44 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         if single:
             limit = min(limit, steps + 1)
         stop_pressed = self.keyboard.stop_pressed   # asked every 256 statements
-        # the next statement count that needs a look: the step limit, or a multiple of 256
+        # ``n``: the number the next statement will have; ``checkpoint``: the next number
+        # that needs a look (the step limit, or a multiple of 256)
+        n = steps + 1
         checkpoint = min(limit + 1, (steps | 0xFF) + 1)
         self.running = True
         try:
-            while pc < count:
-                steps += 1
-                if steps >= checkpoint:
-                    if steps > limit:
-                        steps -= 1
+            while True:
+                if n >= checkpoint and pc < count:
+                    if n > limit:
                         if single:
                             return Halt("stop", pc, lines[pc].number)
                         raise RunLimit(f"step limit of {self.max_steps} statements reached in line {lines[pc].number}")
-                    checkpoint = min(limit + 1, (steps | 0xFF) + 1)
-                    if not steps & 0xFF:
-                        if stop_pressed(steps - 1):
-                            steps -= 1
+                    if not n & 0xFF:
+                        if stop_pressed(n - 1):
                             return Halt("stop", pc, lines[pc].number)
                         if deadline is not None and time.monotonic() > deadline:
                             raise RunLimit(f"time limit of {self.timeout} s reached in line {lines[pc].number}")
-                nxt = ops[pc]()
-                if arith.pending is not None:
-                    err = arith.pending
-                    arith.pending = None
-                    err.line = lines[pc].number
-                    tail = self.print_tail(err)
-                    if tail is None:        # else PRINT or DISP has shown the messages
-                        for earlier in arith.superseded:
-                            self.display.show(BasicError(earlier.code, err.line).message())
-                        self.display.show(err.message())
-                    arith.superseded.clear()
-                    if tail is not None:
-                        self.display.show(tail)
-                    return Halt("recoverable", pc + 1 if nxt is None else nxt, err.line, err)
-                pc = pc + 1 if nxt is None else nxt
+                    checkpoint = min(limit + 1, (n | 0xFF) + 1)
+                # at least one statement: the sentinel, when the run ends at a checkpoint
+                for steps in range(n, max(checkpoint, n + 1)):
+                    nxt = ops[pc]()
+                    if arith.pending is not None:
+                        err = arith.pending
+                        arith.pending = None
+                        err.line = lines[pc].number
+                        tail = self.print_tail(err)
+                        if tail is None:        # else PRINT or DISP has shown the messages
+                            for earlier in arith.superseded:
+                                self.display.show(BasicError(earlier.code, err.line).message())
+                            self.display.show(err.message())
+                        arith.superseded.clear()
+                        if tail is not None:
+                            self.display.show(tail)
+                        return Halt("recoverable", pc + 1 if nxt is None else nxt, err.line, err)
+                    pc = pc + 1 if nxt is None else nxt
+                n = steps + 1
+        except _ProgramEnd:
+            steps -= 1                                  # the sentinel is no statement
         except Stop as stop:
             self.steps = steps
             if stop.end:
@@ -447,6 +454,14 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         if isinstance(item, ast.Str) != is_text:
             raise BasicError(75)
         return item.text if is_text else item.value
+
+
+class _ProgramEnd(Exception):
+    """The run went past the last statement."""
+
+
+def _program_end() -> None:
+    raise _ProgramEnd
 
 
 def _raiser(code: int):
