@@ -230,12 +230,14 @@ class Redim:
 class Goto:
     target: Expr
     lines: tuple[int, ...] = ()    # computed GOTO ... OF
+    bare: Optional[int] = None     # the item after a missing one, stored bare (language/of_list)
 
 
 @dataclass(frozen=True)
 class Gosub:
     target: Expr
     lines: tuple[int, ...] = ()
+    bare: Optional[int] = None
 
 
 @dataclass(frozen=True)

@@ -10,6 +10,8 @@ from __future__ import annotations
 from . import ast
 from .advanced2_syntax import Advanced2Statement
 from .cassette_syntax import CassetteStatement
+from .of_list import EMPTY_ITEM
+from ..machine.program_words import listed_word_text
 
 
 def list_line(line: ast.Line) -> str:
@@ -112,7 +114,7 @@ def statement(st) -> str:
     if isinstance(st, (ast.Goto, ast.Gosub)):
         word = "GOTO" if isinstance(st, ast.Goto) else "GOSUB"
         if st.lines:
-            return f"{word} {expr(st.target)} OF {','.join(map(str, st.lines))}"
+            return f"{word} {expr(st.target)} OF {_of_items(st)}"
         return f"{word} {expr(st.target)}"
     if isinstance(st, ast.If):
         return f"IF {expr(st.condition)} THEN {st.line}"
@@ -181,3 +183,15 @@ def _mat_rhs(st: ast.MatAssign) -> str:
         "zer": lambda: "ZER" + dims,
         "idn": lambda: "IDN" + dims,
     }[st.op]()
+
+
+def _of_items(st) -> str:
+    """The line list of GOTO/GOSUB ... OF: a missing item is the word ``EMPTY_ITEM``
+    (listed as its value), and the item stored bare after it is listed as the expression
+    word its value makes (``language/of_list``)."""
+    out = []
+    for n in st.lines:
+        out.append(str(n))
+        if n == EMPTY_ITEM and st.bare is not None:
+            out[-1] += listed_word_text(st.bare)
+    return ",".join(out)

@@ -10,6 +10,7 @@ and a rejected line is not stored (its error is recorded instead).
 """
 from __future__ import annotations
 
+import dataclasses
 import re
 
 from dataclasses import dataclass, field
@@ -27,6 +28,7 @@ from .entry import MAX_LINE, split_line
 from .expression_builder import NotAnArray
 from .rom_builders import parse_command
 from .statement_builder import StatementBuilder
+from .of_list import read_of_list
 from .syntax_errors import diagnose
 
 GRAMMAR = Path(__file__).with_name("grammar.lark")
@@ -146,6 +148,34 @@ def parse_statement(text: str) -> ast.Statement:
         # GOSUB 20.0: a line number is typed as a whole number, anything else is an
         # expression that wants OF (firmware probe tests/firmware/entry/ee_mutations6)
         raise BasicError(25)
+    try:
+        return _parse_tree(text)
+    except BasicError:
+        computed = _computed_jump(text)
+        if computed is None:
+            raise
+        return computed
+
+
+_COMPUTED = re.compile(r"(GOTO|GOSUB)(.+?)OF(.*)")
+
+
+def _computed_jump(text: str) -> ast.Statement | None:
+    """A GOTO/GOSUB ... OF line whose list the grammar refused, read by the firmware's
+    list rules (``of_list``), once its selector is known to be good; None otherwise."""
+    m = _COMPUTED.fullmatch(text)
+    if m is None:
+        return None
+    keyword, selector, items = m.groups()
+    try:
+        statement = _parse_tree(f"{keyword}{selector}OF1")
+    except BasicError:
+        return None
+    lines, bare = read_of_list(selector, items)
+    return dataclasses.replace(statement, lines=lines, bare=bare)
+
+
+def _parse_tree(text: str) -> ast.Statement:
     try:
         tree = lark_parser().parse(text, start="start")
         return StatementBuilder().transform(tree)

@@ -77,6 +77,7 @@ into header and words per element).
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 from collections.abc import Iterable, Sequence
@@ -84,6 +85,7 @@ from collections.abc import Iterable, Sequence
 from ..language.keywords import (CASSETTE_KEYWORDS, OPERAND_KEYWORDS, ROM_KEYWORDS,
                                  STATEMENT_KEYWORDS, longest_first)
 from ..language.listing import list_line
+from ..language.of_list import EMPTY_ITEM
 from .program_encoding import encode_line
 from .program_words import ProgramWordsError
 
@@ -367,7 +369,23 @@ def function_key_words(machine) -> int:
 
 def stored_program_words(lines) -> int:
     """The stored program's words (its exact stored form where known, else the model)."""
-    return sum(_stored_line_words(list_line(line), getattr(line, "typed", "")) for line in lines)
+    return sum(_line_words_stored(line) for line in lines)
+
+
+def _line_words_stored(line) -> int:
+    if getattr(line.statement, "bare", None) is not None:
+        # GOTO 2 OF 100,,200: the line with its bare item (language/of_list) as an
+        # ordinary one, less that item's operator word (firmware probe
+        # tests/firmware/entry/of_empty1: 9 words against 8 for GOSUB 2 OF 100,200)
+        return _stored_line_words(list_line(_bare_as_item(line))) - 1
+    return _stored_line_words(list_line(line), getattr(line, "typed", ""))
+
+
+def _bare_as_item(line):
+    st = line.statement
+    k = list(st.lines).index(EMPTY_ITEM) + 1
+    lines = st.lines[:k] + (st.bare,) + st.lines[k:]
+    return dataclasses.replace(line, statement=dataclasses.replace(st, lines=lines, bare=None))
 
 
 def named_function_words(machine) -> int:

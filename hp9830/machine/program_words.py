@@ -254,6 +254,35 @@ def variable_text(operand: int) -> tuple[str, str]:
 
 
 
+#: what LIST prints for operator 8, which no typed line stores (firmware probe
+#: tests/firmware/entry/of_empty2: a word 8 << 10 | operand read as an expression word)
+_OPERATOR_8_TEXT = "\u00fe"
+
+
+def listed_word_text(w: int) -> str:
+    """What LIST prints for a word read where an expression word stands, whatever it holds
+    (the item the entry stores bare after a missing one in ``GOTO 2 OF 100,,200``; firmware
+    probes tests/firmware/entry/of_empty*): its operator's text, then the operand as a
+    variable -- the letter (operand >> 5; 0 none at all, 27-31 the characters after Z),
+    after it by the kind (operand & 31): 0-3 nothing (a simple variable, an array), 4-7
+    and 12-15 ``S``, 8-11 ``I`` (the kinds of other precisions), 16-29 the character
+    ``'0' + kind - 16`` (a digit for 16-25), 30 ``$``; kind 31 is ``FN`` before the
+    letter.  Operator 1 (a string of that length) has not been measured."""
+    op, operand = (w >> 10) & 0x1F, w & 0x3FF
+    text = OPERATOR_TEXT.get(op, _OPERATOR_8_TEXT if op == 8 else "")
+    letter, kind = operand >> 5, operand & 0x1F
+    if letter == 0:
+        return text
+    name = chr(ord("A") + letter - 1)
+    if kind == 31:
+        return text + "FN" + name
+    if kind == 30:
+        return text + name + "$"
+    if kind >= 16:
+        return text + name + chr(ord("0") + kind - 16)
+    return text + name + ("S" if kind & 4 else "I" if kind & 8 else "")
+
+
 # -- numbers in data files and variables ---------------------------------------------------------
 def number_words(value) -> list[int]:
     """A 12-digit value -> its four memory words: exponent (signed byte) and sign, 12 BCD digits."""
