@@ -25,6 +25,9 @@ OPERAND_START = {"NUMBER", "NAME", "PI", "FUNC", "RND", "FN", "DET", "LEN", "POS
                  "ADDOP", "NOT", "STRING", "STRNAME", "SIGNED_NUMBER"}
 LIST_STATEMENTS = {"PRINT", "DISP", "LABEL"}
 _NO_ITEM_START = set(")]=<>*/^$")   # not #: PRINT # is ERROR 8
+#: a string variable where an operand of a plotter statement begins (not LABEL's list)
+_PLOTTER_STRING = re.compile(r"(^(SCALE|XAXIS|YAXIS|PLOT|IPLOT|CPLOT|OFFSET)|^LABEL\(\*(,[^)]*)?,"
+                             r"|^(SCALE|XAXIS|YAXIS|PLOT|IPLOT|CPLOT|OFFSET).*,)[A-Z]\$")
 _LET_FUNCTION = re.compile(r"(SIN|COS|TAN|ATN|EXP|LOG|LGT|SQR|ABS|INT|SGN|RND|FN[A-Z]?)[^A-Z0-9(]")
 
 
@@ -95,8 +98,15 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
         if keyword == "IF" and text[pos:pos + 1].isalpha():
             return 70               # IF A$=B THEN 100: a numeric variable (probe entry/ee_random3)
         return 19
+    if keyword == "LABEL" and {"INT", "STAR"} <= expected:
+        return 4                    # LABEL (A$)"X": no FORMAT line (ee_plot_strings)
     if _string_operand(text, pos):
         return 18                   # a string where a number belongs: PRINT "A"+B$, AND A$=
+    plotter_string = _PLOTTER_STRING.search(text)
+    if plotter_string is not None and plotter_string.end() - 1 <= pos:
+        return 18                   # PLOT 1,A$  SCALE A$,1,2,3  LABEL (*,1,2,A$)"X": a
+        #                             string variable where a plotter operand begins
+        #                             (firmware probe plotter_firmware/rom_rules/ee_plot_strings)
     if re.match(r'(LET)?[A-Z][0-9]?(\[[^]]*\])?=[A-Z]\$', text) and pos > text.index("$"):
         return 18                   # LET A=B$CC*D: a string variable in a number's place
     if keyword in LIST_STATEMENTS and re.search(r"(^(PRINT|DISP)|[,;])[A-Z][0-9]\[", text[:pos + 1]):
