@@ -101,7 +101,9 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
 * IPLOT is relative to the last PLOT/IPLOT target, even one off the paper, not
   to where a LABEL or CPLOT left the pen (``plot_iplot_edges``); after an axis, to
   its start on the crossing, or with tics to the first tic past its end
-  (``plot_axis_iplot``).
+  (``plot_axis_iplot``); an axis stopped by an error leaves what it had set
+  (``_axis``).  Each OFFSET takes the OFFSET that was in force off the reference
+  (``rom_rules/offset_iplot``).
 * RUN forgets the scale, the OFFSET, the character size and the carriage
   return's count (``run_reset``); the pen stays where and as it is.
 """
@@ -230,6 +232,10 @@ class Plotter9862A:
     def offset(self, x: Number, y: Number) -> None:
         """OFFSET: (x, y) becomes the origin of later PLOTs."""
         self._need_scale()
+        # IPLOT's reference loses the OFFSET that was in force (firmware probe
+        # rom_rules/offset_iplot: PLOT 0,12.25 under OFFSET 0,-64, OFFSET 0,-1.2,
+        # OFFSET 0,-61.01, IPLOT 0,-79.73 goes to 12.25 + 1.2 - 79.73)
+        self.ux, self.uy = self.arith.sub(self.ux, self.ox), self.arith.sub(self.uy, self.oy)
         self.ox, self.oy = _dec(x), _dec(y)
 
     def pen(self) -> None:
@@ -303,8 +309,32 @@ class Plotter9862A:
         # paper is ERROR 82 (the default start is not checked: a reversed scale with an
         # OFFSET starts off the paper, drawn from the edge)
         self._set_pen(False)
-        if edge(across, c)[1] or any(given is not None and edge(along, v)[1]
-                                      for given, v in ((start, a0), (end, a1))):
+        # IPLOT's reference takes the start, which is checked, a given end, which is
+        # checked, then the crossing, which is checked (firmware probe
+        # rom_rules/offset_iplot: after XAXIS 150,10 is ERROR 82 IPLOT goes on from
+        # (0, 150); after YAXIS 30,10,-20,50 from the x before and y = -20; after
+        # XAXIS 30,10,20,120 from x = 120 and the y before)
+        def refer(along_value: Decimal | None = None, across_value: Decimal | None = None) -> None:
+            if along_value is not None:
+                if horizontal:
+                    self.ux = along_value
+                else:
+                    self.uy = along_value
+            if across_value is not None:
+                if horizontal:
+                    self.uy = across_value
+                else:
+                    self.ux = across_value
+
+        refer(along_value=a0)
+        if start is not None and edge(along, a0)[1]:
+            raise BasicError(82)
+        if end is not None:
+            refer(along_value=a1)
+            if edge(along, a1)[1]:
+                raise BasicError(82)
+        refer(across_value=c)
+        if edge(across, c)[1]:
             raise BasicError(82)
         pc = across.units(c)
 
@@ -340,6 +370,7 @@ class Plotter9862A:
                 p = along.units(a)
                 if abs(p) > INT16_MAX:      # the pen goes up first (rom_rules/tic_limits)
                     self._set_pen(False)
+                    refer(along_value=a)
                     raise BasicError(81)
                 # the ROM steps toward the end as if the scale ran upward: a positive tic
                 # goes on while end - p >= 0, a negative one while p - end >= 0, the
@@ -351,6 +382,7 @@ class Plotter9862A:
                 # a tic from the third on at the unit of the one before: ERROR 82 (the
                 # second may repeat the first: rom_rules/run_sections, tic_spacing)
                 if k >= 2 and p == before:
+                    refer(along_value=a)    # IPLOT goes on from this tic (offset_iplot)
                     raise BasicError(82)
                 self._move_to(*point(a))
                 tic_mark(p, a)
