@@ -537,7 +537,8 @@ class Plotter9862A:
         write_atomic(outdir / "plot.json", (json.dumps(doc) + "\n").encode())
         names = ["plot"] if len(sheets) == 1 else [f"plot-{i}" for i in range(1, len(sheets) + 1)]
         for name, sheet in zip(names, sheets):
-            write_atomic(outdir / f"{name}.png", render.png_bytes(sheet))
-            write_atomic(outdir / f"{name}.svg", render.svg_text(sheet).encode())
+            png, svg = render.sheet_files(sheet)
+            write_atomic(outdir / f"{name}.png", png)
+            write_atomic(outdir / f"{name}.svg", svg.encode())
 
 

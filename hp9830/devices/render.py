@@ -29,10 +29,13 @@ def segments(moves: Iterable[Sequence[int]]) -> tuple[list[Segment], list[tuple[
         if not isinstance(m, (list, tuple)) or len(m) < 3:
             continue
         nx, ny, pen = float(m[0]), float(m[1]), bool(m[2])
-        if pen and down and (nx, ny) != (x, y):
-            seg = clip_segment(x, y, nx, ny)
-            if seg:
-                segs.append(seg)
+        if pen and down and (nx != x or ny != y):
+            if 0 <= x <= FULL and 0 <= y <= FULL and 0 <= nx <= FULL and 0 <= ny <= FULL:
+                segs.append((x, y, nx, ny))         # on the paper: nothing to clip
+            else:
+                seg = clip_segment(x, y, nx, ny)
+                if seg:
+                    segs.append(seg)
             drew = True
         if down and not pen and not drew and 0 <= x <= FULL and 0 <= y <= FULL:
             dots.append((x, y))
@@ -77,18 +80,38 @@ def draw_image(moves: Iterable[Sequence[int]], width: int = WIDTH_PX, height: in
 
 
 def _draw(draw: ImageDraw.ImageDraw, moves: Iterable[Sequence[int]], width: int, height: int,
-          ink, line_px: int) -> None:
-    segs, dots = segments(moves)
+          ink, line_px: int, drawn: tuple[list[Segment], list[tuple[float, float]]] | None = None
+          ) -> None:
+    segs, dots = drawn if drawn is not None else segments(moves)
+    # segments that join end to start are drawn as one polyline: pillow draws each of its
+    # segments as it draws a single one (no joints), in one call
+    sx, sy = (width - 1) / FULL, (height - 1) / FULL
+    bottom = height - 1
+    run: list[tuple[float, float]] = []
+    end = None
     for x0, y0, x1, y1 in segs:
-        draw.line([to_px(x0, y0, width, height), to_px(x1, y1, width, height)],
-                  fill=ink, width=line_px)
+        if (x0, y0) != end:
+            if run:
+                draw.line(run, fill=ink, width=line_px)
+            run = [(x0 * sx, bottom - y0 * sy)]
+        run.append((x1 * sx, bottom - y1 * sy))
+        end = (x1, y1)
+    if run:
+        draw.line(run, fill=ink, width=line_px)
     r = max(1, line_px // 2)
     for x, y in dots:
         px, py = to_px(x, y, width, height)
         draw.ellipse([px - r, py - r, px + r, py + r], fill=ink)
 
 
-def png_bytes(moves: Iterable[Sequence[int]]) -> bytes:
+def sheet_files(moves: Sequence[Sequence[int]]) -> tuple[bytes, str]:
+    """The PNG file contents and the SVG document of one sheet (its segments found once)."""
+    drawn = segments(moves)
+    return png_bytes(moves, drawn), svg_text(moves, drawn)
+
+
+def png_bytes(moves: Iterable[Sequence[int]],
+              drawn: tuple[list[Segment], list[tuple[float, float]]] | None = None) -> bytes:
     """PNG file contents of one sheet.
 
     The same pixels as ``draw_image`` (the drawing is not antialiased, so a sheet has two
@@ -97,15 +120,16 @@ def png_bytes(moves: Iterable[Sequence[int]]) -> bytes:
     """
     img = Image.new("P", (WIDTH_PX, HEIGHT_PX), 0)
     img.putpalette([255, 255, 255, *INK])
-    _draw(ImageDraw.Draw(img), moves, WIDTH_PX, HEIGHT_PX, 1, 2)
+    _draw(ImageDraw.Draw(img), moves, WIDTH_PX, HEIGHT_PX, 1, 2, drawn)
     buf = io.BytesIO()
     img.save(buf, format="PNG", compress_level=6)
     return buf.getvalue()
 
 
-def svg_text(moves: Iterable[Sequence[int]]) -> str:
+def svg_text(moves: Iterable[Sequence[int]],
+             drawn: tuple[list[Segment], list[tuple[float, float]]] | None = None) -> str:
     """SVG document of one sheet, in plotter units (viewBox 0..9999, Y flipped)."""
-    segs, dots = segments(moves)
+    segs, dots = drawn if drawn is not None else segments(moves)
     parts = []
     for x0, y0, x1, y1 in segs:
         parts.append(f"M{x0:.0f} {FULL - y0:.0f}L{x1:.0f} {FULL - y1:.0f}")

@@ -96,7 +96,8 @@ class ExpressionCompiler:
 
     def _element(self, node: ast.Element) -> Num:
         array = self.m.array_getter(node.name, len(node.subscripts))
-        return element_reader(array, [self.number(s) for s in node.subscripts])
+        return element_reader(array, [self.number(s) for s in node.subscripts],
+                              self.m.arrays, node.name)
 
     def _unary(self, node: ast.Unary) -> Num:
         operand = self.number(node.operand)
@@ -178,11 +179,23 @@ class ExpressionCompiler:
         return rom(self, node)
 
     def condition(self, node) -> Callable[[], bool]:
+        """A number or comparison as a test (IF): relations, AND, OR and NOT as Python
+        truth values, both operands of AND and OR evaluated, the left one first."""
+        while isinstance(node, ast.Paren):
+            node = node.inner
         rom = ROM_CONDITIONS.get(type(node))
         if rom is not None:
             return rom(self, node)
         if isinstance(node, ast.Binary) and node.op in RELATION_TESTS:
             return self.relation(node)
+        if isinstance(node, ast.Binary) and node.op in ("AND", "OR"):
+            left, right = self.condition(node.left), self.condition(node.right)
+            if node.op == "AND":
+                return lambda: left() & right()
+            return lambda: left() | right()
+        if isinstance(node, ast.Unary) and node.op == "NOT":
+            operand = self.condition(node.operand)
+            return lambda: not operand()
         value = self.number(node)
         return lambda: value() != 0
 

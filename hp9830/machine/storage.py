@@ -90,15 +90,27 @@ class NumArray:
 
 
 def element_reader(array: Callable[[], NumArray],
-                   subscripts: list[Callable[[], Decimal]]) -> Callable[[], Decimal]:
-    """A[I] or A[I,J] as one closure: the array (``array()``), then the subscripts, then
-    the element, read in place with ``NumArray.get``'s errors and order."""
+                   subscripts: list[Callable[[], Decimal]],
+                   arrays: dict[str, NumArray] | None = None, name: str = "") -> Callable[[], Decimal]:
+    """A[I] or A[I,J] as one closure: the array (``array()``, or in place from ``arrays``
+    when it is there), then the subscripts, then the element, read in place with
+    ``NumArray.get``'s errors and order (``place``'s rule written out)."""
+    found = arrays if arrays is not None else {}
     if len(subscripts) == 1:
         i = subscripts[0]
 
         def element() -> Decimal:
-            a = array()
-            value = a.cells[place(a, i())]
+            a = found.get(name)
+            if a is None:
+                a = array()
+            r = i()
+            k = _SMALL.get(r)
+            if k is None:
+                k = subscript(r)
+            if not 1 <= k <= a.work_rows or a.work_cols != 1:
+                value = a.cells[place(a, r)]            # ERROR 42, or a redimensioned row
+            else:
+                value = a.cells[k - 1]
             if value is None:
                 raise BasicError(40)
             return value
@@ -106,8 +118,21 @@ def element_reader(array: Callable[[], NumArray],
     i, j = subscripts
 
     def element2() -> Decimal:
-        a = array()
-        value = a.cells[place(a, i(), j())]
+        a = found.get(name)
+        if a is None:
+            a = array()
+        r = i()
+        k = _SMALL.get(r)
+        if k is None:
+            k = subscript(r)
+        c = j()
+        n = _SMALL.get(c)
+        if n is None:
+            n = subscript(c)
+        cols = a.work_cols
+        if not (1 <= k <= a.work_rows and 1 <= n <= cols):
+            raise BasicError(42)
+        value = a.cells[(k - 1) * cols + (n - 1)]
         if value is None:
             raise BasicError(40)
         return value

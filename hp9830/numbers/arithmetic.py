@@ -129,9 +129,9 @@ def mul(a: Decimal, b: Decimal) -> Decimal:
 
     The product cut to 12 digits has the exact product's exponent, which tells whether the
     mantissa product reached 10 (then it is formed again, rounded)."""
-    if not a or not b:
-        return ZERO
     r = _cut_multiply(a, b)
+    if not r:                       # a factor is zero (a product of others never is)
+        return ZERO
     e = r.adjusted()
     if not -98 <= e <= 98:
         return scaled_product(a, b)

@@ -68,7 +68,7 @@ def _products(a: Decimal, n: int) -> Decimal:
     the power, wherever in the products it happened ((-70.6545906430)↑241 is
     -9.99999999999E99, firmware probe numbers2/p_pow)."""
     try:
-        return ranged(logarithms.whole_power(a, n))
+        return logarithms.whole_power(a, n)     # each product is range-checked by ``mul``
     except Recoverable as r:
         if r.code == 100:
             raise Recoverable(100, huge(a < 0 and n % 2 == 1)) from None
