@@ -164,6 +164,7 @@ class Commands:
         self.ops = []
         self.scalars.clear()
         self.unset_scalars.clear()
+        self.made_functions.clear()
         self.arrays.clear()
         self.strings.clear()
 

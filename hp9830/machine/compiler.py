@@ -285,11 +285,19 @@ class Compiler:
 
     def _read(self, index, st: ast.Read) -> Op:
         targets = [(ast.is_text(t), self.assigner(t)) for t in st.targets]
+        names = [t.name if isinstance(t, ast.Var) else None for t in st.targets]
         m = self.m
 
         def read() -> None:
-            for is_text, setter in targets:
-                setter(m.next_data(is_text))
+            k = 0
+            try:
+                for is_text, setter in targets:
+                    setter(m.next_data(is_text))
+                    k += 1
+            except BasicError:
+                if names[k] is not None:    # the target is made before its item is read:
+                    m.unset_scalars.add(names[k])   # out of DATA it keeps its words (mem_references)
+                raise
         return read
 
     def _restore(self, index, st: ast.Restore) -> Op:

@@ -316,6 +316,9 @@ def free_words(listing_lines: Iterable[str], simple: int = 0,
     return EMPTY_FREE_WORDS - program_words(listing_lines) - variable_words(simple, arrays, strings)
 
 
+#: words a DEF FN letter holds from its first call on, defined or not (firmware probe
+#: memory/fn_made: FNA called twice 2 words, FNE with no DEF 2, no word for a parameter)
+FUNCTION_WORDS = 2
 #: stack words: a GOSUB return entry, a FOR frame (variable, limit, step, loop line)
 GOSUB_ENTRY_WORDS = 1
 FOR_FRAME_WORDS = 10
@@ -336,7 +339,8 @@ def free_words_running(machine, program_words_: int) -> int:
     return (EMPTY_FREE_WORDS - program_words_
             - stored_variable_words(scalar_count(machine), arrays, strings)
             - GOSUB_ENTRY_WORDS * len(machine.gosub_stack)
-            - FOR_FRAME_WORDS * len(machine.for_stack) - machine.common_held_words)
+            - FOR_FRAME_WORDS * len(machine.for_stack) - machine.common_held_words
+            - FUNCTION_WORDS * len(machine.made_functions))
 
 
 def free_words_after_run(machine) -> int:
@@ -349,7 +353,8 @@ def free_words_after_run(machine) -> int:
     # one took 2 words beside a program, 5 after SCRATCH, tests/tape/binary)
     return (EMPTY_FREE_WORDS - stored_program_words(lines) - function_key_words(machine)
             - stored_variable_words(scalar_count(machine), arrays, strings) - named_function_words(machine)
-            - getattr(machine, "common_held_words", 0))
+            - getattr(machine, "common_held_words", 0)
+            - FUNCTION_WORDS * len(getattr(machine, "made_functions", ())))
 
 
 def scalar_count(machine) -> int:

@@ -18,6 +18,7 @@ from ..language import ast
 from ..language.parser import Program
 from .array_shapes import dimension_conflict
 from .commands import Commands
+from .references import note_made, note_made_in_body
 from .common_area import bind_common, check_common, com_out_of_place, keep_common
 from .compiler import Compiler, ProgramChanged, Stop
 from .device_statements import DeviceStatements, KeyboardWait
@@ -125,6 +126,9 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         self.lines: list[ast.Line] = []
         self.ops: list = []
         self._fns: dict[str, tuple[list[Decimal], Callable]] = {}
+        self._fn_defs: dict[str, ast.Def] = {}
+        #: the DEF FN letters called since RUN: each holds two words (``memory``)
+        self.made_functions: set[str] = set()
         self._fn_depth = 0
 
     def hang(self) -> None:
@@ -161,11 +165,14 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
                     if st.keyword == "COM" and not item.bounds:
                         self.unset_scalars.add(item.name)
         self._fns = {}
+        self._fn_defs = {}
+        self.made_functions.clear()
         for line in self.lines:
             st = line.statement
             # the first DEF FN of a letter is the one called (firmware probe control/flow_more)
             if isinstance(st, ast.Def) and st.body is not None and st.letter not in self._fns:
                 self._fns[st.letter] = compiler.x.function_body(st.param, st.body)
+                self._fn_defs[st.letter] = st
         # ERROR 33 (a COM line not first) and 37 name their line
         self.prerun_error = (com_out_of_place(self.lines) or check_common(self, self.lines)
                              or dimension_conflict(self.lines))
@@ -266,12 +273,18 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         return get
 
     def call_fn(self, letter: str, arg: Decimal) -> Decimal:
+        made = self.made_functions
+        if letter not in made:              # its two words, made by the first call
+            made.add(letter)                # (memory/fn_made), defined or not
         if letter not in self._fns:
             raise BasicError(40)
         cell, body = self._fns[letter]
         saved, cell[0] = cell[0], arg
         try:
             return self._nested(body)
+        except BasicError as err:
+            note_made_in_body(self.scalars, self.unset_scalars, self._fn_defs[letter], err)
+            raise
         finally:
             cell[0] = saved
 
@@ -378,6 +391,7 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
             arith.pending = None
             arith.superseded.clear()
             err.line = lines[getattr(err, "position", pc)].number
+            note_made(self.scalars, self.unset_scalars, lines[pc].statement, err)
             self.display.show(err.message())
             return Halt("error", 0, err.line, err)
         except ProgramChanged as change:                    # LOAD / LINK / MERGE in the program
