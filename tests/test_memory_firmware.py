@@ -95,15 +95,19 @@ RUNAWAY = Path(__file__).parent / "firmware" / "memory" / "runaway"
 
 
 def test_runaway_gosub_depths_against_the_firmware() -> None:
-    """firmware/memory/runaway/rw1: the depth each runaway GOSUB segment reaches.  The plain
-    loop, the one through an IF and the one through a FOR match the firmware; a GOSUB k OF
-    stops at the depth of the plain GOSUB before it (the other segments: README)."""
+    """firmware/memory/runaway/rw1: the depth each runaway GOSUB segment reaches and the line
+    of its ERROR 2 (a longer expression, a DEF FN call, a GOSUB k OF ...), and ws1: what
+    eleven statements need, all but the one with three levels of parentheses (README)."""
     from hp9830.devices.keyboard import Keyboard
     from hp9830.runner import run_program
-    result = run_program((RUNAWAY / "rw1.bas").read_text(), Keyboard.from_file(RUNAWAY / "rw1.inputs"))
-    got = result.printer.splitlines()[:10]
-    want = (RUNAWAY / "rw1.printer.txt").read_text().splitlines()[:10]
-    assert [got[k] for k in (0, 2, 3)] == [want[k] for k in (0, 2, 3)]
-    assert want[6] == want[5] and got[6] == got[5]
-    errors = [s for s in result.display if s.startswith("ERROR 2 IN LINE 710")]
-    assert errors
+
+    def errors(states):
+        return [s for i, s in enumerate(states) if s.startswith("ERROR") and (i == 0 or states[i - 1] != s)]
+    for name, off in (("rw1", ()), ("ws1", (3,))):
+        result = run_program((RUNAWAY / f"{name}.bas").read_text(),
+                             Keyboard.from_file(RUNAWAY / f"{name}.inputs"))
+        got = result.printer.splitlines()
+        want = (RUNAWAY / f"{name}.printer.txt").read_text().splitlines()
+        assert len(got) == len(want)
+        assert [g for k, g in enumerate(got) if k not in off] == [w for k, w in enumerate(want) if k not in off]
+        assert errors(result.display) == errors((RUNAWAY / f"{name}.display.txt").read_text().splitlines())

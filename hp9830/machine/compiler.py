@@ -23,6 +23,7 @@ from . import operations
 from .expressions import OPERATIONS, ExpressionCompiler
 from .formatting import NumberFormat
 from .memory import FOR_WORKSPACE_WORDS, STATEMENT_WORKSPACE_WORDS
+from .workspace import statement_need
 
 from .state import MachineState
 from .storage import element_writer
@@ -326,21 +327,44 @@ class Compiler:
         if not st.lines:
             go = self.target(int(st.target.value))
 
-            needs = self.needs_workspace(int(st.target.value))
-
             # a line that needs no workspace still needs room for the return address:
             # ``900 GOSUB 900`` runs out of memory too (ERROR 2 IN LINE 900, probe
             # string_and_stack_errors)
-            room = STATEMENT_WORKSPACE_WORDS if needs else 0
+            room = self.room(int(st.target.value))
 
             def gosub() -> int:
                 dest = go()
                 m.gosub_stack.append(index + 1)
-                if m.free_words() < room:
+                free = m.free_words()
+                if free < room:
                     raise memory_overflow_at(dest)
+                if free < m.workspace_alarm:    # memory runs low: the deeper statements
+                    m.check_workspace()         # look at the free words from now on
                 return dest
             return gosub
         return self.computed(st, gosub=True, index=index)
+
+    def room(self, number: int) -> int:
+        """The free words the line a GOSUB goes to needs when it starts."""
+        if not self.needs_workspace(number):
+            return 0
+        need = statement_need(self.lines[self.position[number]].statement, self.definition)
+        return max(STATEMENT_WORKSPACE_WORDS, need or 0)
+
+    def definition(self, letter: str):
+        """The DEF FN a call of the letter runs (the first one in the program)."""
+        return next((line.statement for line in self.lines if isinstance(line.statement, ast.Def)
+                     and line.statement.letter == letter and line.statement.body is not None), None)
+
+    def workspace_needs(self) -> dict[int, int]:
+        """The statements that need more than the 26 words of any statement
+        (``workspace``): position -> free words needed."""
+        needs = {}
+        for i, line in enumerate(self.lines):
+            need = statement_need(line.statement, self.definition)
+            if need is not None and need > STATEMENT_WORKSPACE_WORDS:
+                needs[i] = need
+        return needs
 
     def needs_workspace(self, number: int) -> bool:
         """Whether the line a GOSUB goes to needs expression workspace when it starts."""
@@ -354,7 +378,7 @@ class Compiler:
         targets = [self.target(n) for n in st.lines]
         # GOSUB k OF runs out of memory as GOSUB does (probe tests/firmware/memory/runaway:
         # a runaway through GOSUB 1 OF 710 stops in line 710 at the same depth)
-        rooms = [STATEMENT_WORKSPACE_WORDS if self.needs_workspace(n) else 0 for n in st.lines]
+        rooms = [self.room(n) for n in st.lines]
         m = self.m
 
         def computed_jump() -> Optional[int]:
@@ -364,8 +388,11 @@ class Compiler:
             dest = targets[k - 1]()
             if gosub:
                 m.gosub_stack.append(index + 1)
-                if m.free_words() < rooms[k - 1]:
+                free = m.free_words()
+                if free < rooms[k - 1]:
                     raise memory_overflow_at(dest)
+                if free < m.workspace_alarm:
+                    m.check_workspace()
             return dest
         return computed_jump
 

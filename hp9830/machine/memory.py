@@ -319,6 +319,11 @@ def free_words(listing_lines: Iterable[str], simple: int = 0,
 #: words a DEF FN letter holds from its first call on, defined or not (firmware probe
 #: memory/fn_made: FNA called twice 2 words, FNE with no DEF 2, no word for a parameter)
 FUNCTION_WORDS = 2
+#: words a run holds, while it can go on, from the first DEF FN called inside a DEF FN's
+#: body on (firmware probe memory/fn_nested: LIST at a STOP after ``Y=FND(4)`` with
+#: ``FND(X)=FNA(X)*2`` shows 8 words more taken, at every later STOP too, none after END;
+#: ``FNA(FNA(1))``, a call in an argument, holds none)
+NESTED_FN_WORDS = 8
 #: stack words: a GOSUB return entry, a FOR frame (variable, limit, step, loop line)
 GOSUB_ENTRY_WORDS = 1
 FOR_FRAME_WORDS = 10
@@ -340,7 +345,7 @@ def free_words_running(machine, program_words_: int) -> int:
             - stored_variable_words(scalar_count(machine), arrays, strings)
             - GOSUB_ENTRY_WORDS * len(machine.gosub_stack)
             - FOR_FRAME_WORDS * len(machine.for_stack) - machine.common_held_words
-            - FUNCTION_WORDS * len(machine.made_functions))
+            - FUNCTION_WORDS * len(machine.made_functions) - machine.nested_fn_words)
 
 
 def free_words_after_run(machine) -> int:
@@ -433,5 +438,5 @@ def free_words_listed(machine) -> int:
     halt = getattr(machine, "halt", None)
     if halt is not None and halt.kind in CONTINUABLE_HALTS and getattr(machine, "lines", None):
         free -= (HALTED_RUN_WORDS + GOSUB_ENTRY_WORDS * len(machine.gosub_stack)
-                 + FOR_FRAME_WORDS * len(machine.for_stack))
+                 + FOR_FRAME_WORDS * len(machine.for_stack) + getattr(machine, "nested_fn_words", 0))
     return free

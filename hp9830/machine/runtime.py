@@ -20,7 +20,7 @@ from .array_shapes import dimension_conflict
 from .commands import Commands
 from .references import note_made, note_made_in_body
 from .common_area import bind_common, check_common, com_out_of_place, keep_common
-from .compiler import Compiler, ProgramChanged, Stop
+from .compiler import Compiler, ProgramChanged, Stop, memory_overflow_at
 from .device_statements import DeviceStatements, KeyboardWait
 from .errors import BasicError, DeviceHang, RunLimit
 from .formatting import NumberFormat, PrintLayout
@@ -29,7 +29,7 @@ from ..numbers.value import working_context
 from .operator import OperatorPanel
 from .function_keys import FunctionKeyPanel, FunctionKeys
 from .state import Halt
-from .memory import free_words_running, named_function_words, stored_program_words
+from .memory import NESTED_FN_WORDS, free_words_running, named_function_words, stored_program_words
 from .storage import NumArray, StrVar
 from .watchdog import TimeUp, alarm
 
@@ -127,9 +127,18 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         self.ops: list = []
         self._fns: dict[str, tuple[list[Decimal], Callable]] = {}
         self._fn_defs: dict[str, ast.Def] = {}
+        #: statements that need more free words than any statement (``workspace``), the
+        #: most of them, and the ops once they look at the free words (``check_workspace``)
+        self.workspace_needs: dict[int, int] = {}
+        self.workspace_alarm = 0
+        self.checked_ops = None
+        self.running_ops: list = []
         #: the DEF FN letters called since RUN: each holds two words (``memory``)
         self.made_functions: set[str] = set()
         self._fn_depth = 0
+        #: words held from the first DEF FN called inside a DEF FN's body on, while the
+        #: run can go on (``memory.NESTED_FN_WORDS``)
+        self.nested_fn_words = 0
 
     def hang(self) -> None:
         """The machine hangs waiting for a device: what a PRINT line has already sent stays
@@ -167,6 +176,7 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         self._fns = {}
         self._fn_defs = {}
         self.made_functions.clear()
+        self.nested_fn_words = 0
         for line in self.lines:
             st = line.statement
             # the first DEF FN of a letter is the one called (firmware probe control/flow_more)
@@ -196,6 +206,9 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         self.apply_trace()
         self.program_word_count = (stored_program_words(self.lines)
                                    + named_function_words(self))
+        self.workspace_needs = compiler.workspace_needs() if self.lines else {}
+        self.workspace_alarm = max(self.workspace_needs.values(), default=0)
+        self.checked_ops = None
         self.reset_run_state()
 
     def run_unprepared(self) -> None:
@@ -220,6 +233,23 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
     def free_words(self) -> int:
         """Free words now (program, variables, GOSUB and FOR stacks)."""
         return free_words_running(self, self.program_word_count)
+
+    def check_workspace(self) -> None:
+        """Memory runs low (a GOSUB found fewer free words than a statement may need):
+        from now on each statement that needs more than the 26 words of any statement
+        (``workspace``) looks at the free words when it starts, ERROR 2 in its line
+        (firmware probe memory/runaway: ``X=SIN(N)+SQR(N)*2`` after ``N=N+1`` in a
+        runaway GOSUB stops in its own line).  The ops are replaced once per run."""
+        ops = self.ops
+        if self.checked_ops is ops:
+            return
+        running = self.running_ops
+        for index, need in self.workspace_needs.items():
+            if index < len(ops):
+                ops[index] = _with_workspace(self, ops[index], need, index)
+                if index < len(running) - 1:
+                    running[index] = ops[index]     # the list the run loop is going through
+        self.checked_ops = ops
 
     def reset_run_state(self) -> None:
         self.error_trap = None
@@ -292,8 +322,10 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         """A function body run one level deeper; too deep a nesting is ERROR 2."""
         self._fn_depth += 1
         try:
-            if self._fn_depth > FN_NESTING:
-                raise BasicError(2)
+            if self._fn_depth > 1:
+                if self._fn_depth > FN_NESTING:
+                    raise BasicError(2)
+                self.nested_fn_words = NESTED_FN_WORDS
             return body()
         finally:
             self._fn_depth -= 1
@@ -334,7 +366,7 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
         count = len(self.ops)
         # past the last statement a sentinel ends the run, so the loop asks no question
         # of the position; statement numbers come from a range up to the next checkpoint
-        ops = [*self.ops, _program_end]
+        ops = self.running_ops = [*self.ops, _program_end]
         started = pc
         deadline = self.deadline
         steps = self.steps
@@ -476,6 +508,15 @@ class _ProgramEnd(Exception):
 
 def _program_end() -> None:
     raise _ProgramEnd
+
+
+def _with_workspace(machine, op, need: int, index: int):
+    """``op`` that first looks for ``need`` free words (ERROR 2 in its line)."""
+    def checked():
+        if machine.free_words() < need:
+            raise memory_overflow_at(index)
+        return op()
+    return checked
 
 
 def _raiser(code: int):
