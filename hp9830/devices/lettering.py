@@ -73,6 +73,9 @@ class CharacterCell:
 
     space: tuple[int, int] = (127, 0)
     line: tuple[int, int] = (0, 255)
+    #: the space's and the line's parts before rounding (what the ROM checks)
+    space_exact: tuple[Decimal, Decimal] = (Decimal(127), Decimal(0))
+    line_exact: tuple[Decimal, Decimal] = (Decimal(0), Decimal(255))
 
     @classmethod
     def from_label(cls, height_pct: Decimal, aspect: Decimal, angle: Decimal,
@@ -83,8 +86,11 @@ class CharacterCell:
         space = TRUNCATE.divide(line, aspect)
         c, s = _trig(TRUNCATE.plus(Decimal(angle)), unit)
         mul = TRUNCATE.multiply
-        return cls(space=(round_unit(mul(mul(space, c), d)), round_unit(mul(space, s))),
-                   line=(round_unit(-mul(mul(line, s), d)), round_unit(mul(line, c))))
+        space_x, space_y = mul(mul(space, c), d), mul(space, s)
+        line_x, line_y = -mul(mul(line, s), d), mul(line, c)
+        return cls(space=(round_unit(space_x), round_unit(space_y)),
+                   line=(round_unit(line_x), round_unit(line_y)),
+                   space_exact=(space_x, space_y), line_exact=(line_x, line_y))
 
     def step(self, a: int, b: int) -> tuple[int, int]:
         """The move for a steps along the line and b up, in tenths of the vectors."""

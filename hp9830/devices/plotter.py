@@ -92,8 +92,9 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
   the rest at the paper edge.  Not modelled: that plotter's pen-colour escape (a pen-up
   move to x = 9999, y < 16 selects colour y and does not move; colour 0 keeps the pen
   up for good), which no real 9862A has (tests/plotter_firmware/README.md).
-* ERROR 81 [card]: height or width (height/aspect·distortion) over 18.4 % of
-  the area; an aspect of 0 counts as too wide; a CPLOT move too large for the
+* ERROR 81 [card]: a part of the line or space vector (distortion included) over
+  18.4 % of 10000/0.6 units, checked before each is set, the line first; an aspect
+  of 0 is the machine's ERROR 103 and 100, then 81 (``label_params``); a CPLOT move too large for the
   ROM's 16-bit arithmetic (see ``cplot``).  LABEL with a size and CPLOT raise
   the pen before they check.
 * OFFSET also shifts the axes' crossing, start and a given end
@@ -114,7 +115,8 @@ from decimal import ROUND_HALF_UP, Decimal
 from pathlib import Path
 from typing import Any, Union
 
-from hp9830.devices.lettering import CharacterCell, char_code, glyph_moves, round_unit
+from hp9830.devices.lettering import (UNITS_PER_PERCENT, CharacterCell, char_code, glyph_moves,
+                                      round_unit, tenth)
 from hp9830.devices.plotter_scale import FULL_SCALE, AxisScale, clip, edge, int16
 from hp9830.machine.errors import BasicError
 from hp9830.numbers import TRUNCATE, ArithmeticUnit
@@ -406,11 +408,26 @@ class Plotter9862A:
         h = _dec(height)
         a = _dec(1 if aspect is None else aspect)
         d = _dec(1 if distortion is None else distortion)
-        if abs(h) > SIZE_LIMIT_PCT or a == 0 or abs(h / a * d) > SIZE_LIMIT_PCT:
-            raise BasicError(81)
         if angle is None:
             angle, unit = (0 if angle_rad is None else angle_rad), "RAD"
-        self.cell = CharacterCell.from_label(h, a, _dec(angle), d, unit)
+        cell = CharacterCell.from_label(h, a if a != 0 else Decimal(1), _dec(angle), d, unit)
+        # each vector is checked, then set: the line, then the space; a part across or up
+        # (distortion included) beyond 18.4 % of 10000/0.6 units is ERROR 81, what was
+        # set before staying in force (a space too wide leaves the new line and the old
+        # space); (4, 0.2) at 90 radians is drawn, its space's parts -1494 and 2980 units
+        # (firmware probes rom_rules/size_error_run, fuzz_err_502, _523, _532)
+        limit = SIZE_LIMIT_PCT * UNITS_PER_PERCENT
+        if any(abs(v) > limit for v in cell.line_exact):
+            raise BasicError(81)
+        self.cell = CharacterCell(space=self.cell.space, line=cell.line)
+        if a == 0:
+            # h/0 is the machine's ERROR 103 (the largest number), its product with the
+            # units per percent ERROR 100, then the space is too wide (size_error_run)
+            self.arith.mul(self.arith.div(h, a), UNITS_PER_PERCENT)
+            raise BasicError(81)
+        if any(abs(v) > limit for v in cell.space_exact):
+            raise BasicError(81)
+        self.cell = cell
 
     def label(self, text: str, open_: bool = False, listed: bool = False) -> None:
         """LABEL list: draw ``text`` from the pen position, then CR LF unless ``open_``.
@@ -476,10 +493,12 @@ class Plotter9862A:
         (sx, sy), (lx, ly) = self.cell.space, self.cell.line
         self._settle()
         self._set_pen(False)        # before the check (rom_rules/run_sections)
-        if any(abs(q) > INT16_MAX for q in (a * sx, a * sy, b * lx, b * ly,
-                                            a * sx + b * lx, a * sy + b * ly)):
+        if any(abs(q) > INT16_MAX for q in (a * sx, a * sy, b * lx, b * ly)):
             raise BasicError(81)
-        self._move_by(*self.cell.step(a, b))
+        # the sum of the two products wraps in 16 bits, as the carriage return's does
+        # (CPLOT 1,1 with S = (2241, 2908), L = (-989, 762): 36700 tenths up are sent as
+        # -28836, 2884 units down: firmware probe rom_rules/fuzz_err_532)
+        self._move_by(tenth(int16(a * sx + b * lx)), tenth(int16(a * sy + b * ly)))
 
     def letter_begin(self) -> None:
         """LETTER: typewriter mode; each key is drawn at once."""

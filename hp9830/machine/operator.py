@@ -196,7 +196,8 @@ class OperatorPanel:
             elif isinstance(st, ast.Let):       # a string assigned: its value is shown
                 self.display.show(compiler.x.text(st.targets[0])())
                 self.display.idle()
-            elif not isinstance(st, (ast.Print, ast.Disp, ast.Write)):
+            elif not isinstance(st, (ast.Print, ast.Disp, ast.Write, ast.Label)):
+                # (a LABEL leaves its line shown: plotter rom_rules/fuzz_err_530)
                 self.display.show("")       # nothing to show: the prompt (CFLAG 1, ap2_serror6)
                 self.display.idle()
         except BasicError as e:

@@ -420,9 +420,14 @@ class Machine(OperatorPanel, FunctionKeyPanel, DeviceStatements, Commands):
             return Halt("stop", pc + 1, lines[pc].number)
         except BasicError as err:
             self.steps = steps
+            err.line = lines[getattr(err, "position", pc)].number
+            # recoverable errors of the statement show before the error that stops it
+            # (LABEL (*,2,0,0): ERROR 103, 100, then 81; plotter rom_rules/size_error_run)
+            for earlier in (*arith.superseded, arith.pending):
+                if earlier is not None and earlier.tail_from is None:
+                    self.display.show(BasicError(earlier.code, err.line).message())
             arith.pending = None
             arith.superseded.clear()
-            err.line = lines[getattr(err, "position", pc)].number
             note_made(self.scalars, self.unset_scalars, lines[pc].statement, err)
             self.display.show(err.message())
             return Halt("error", 0, err.line, err)
