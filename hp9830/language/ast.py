@@ -404,6 +404,18 @@ def walk(node):
         item = stack.pop()
         if isinstance(item, (tuple, list)):
             stack.extend(reversed(item))
-        elif is_dataclass(item) and not isinstance(item, type):
-            yield item
-            stack.extend(reversed([getattr(item, f.name) for f in fields(item)]))
+            continue
+        names = _FIELD_NAMES.get(type(item), ())
+        if names is None:                   # a value, not a node
+            continue
+        if not names:
+            if not is_dataclass(item) or isinstance(item, type):
+                _FIELD_NAMES[type(item)] = None
+                continue
+            names = _FIELD_NAMES[type(item)] = tuple(f.name for f in fields(item))
+        yield item
+        stack.extend(reversed([getattr(item, name) for name in names]))
+
+
+#: each node class's field names, looked up once (``walk``); None for the other types
+_FIELD_NAMES: dict[type, tuple[str, ...] | None] = {}

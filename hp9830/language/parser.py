@@ -36,9 +36,23 @@ GRAMMAR = Path(__file__).with_name("grammar.lark")
 
 @lru_cache(maxsize=1)
 def lark_parser() -> Lark:
+    """The parser that builds trees (``StatementBuilder`` transforms them afterwards)."""
+    return _parser(None)
+
+
+@lru_cache(maxsize=1)
+def building_parser() -> Lark:
+    """The same parser with ``StatementBuilder`` applied as each rule is reduced: no tree
+    is built.  A statement it takes is the one the tree parser and the builder give; for
+    a line it refuses, the tree parser finds the error (a builder's error met in an early
+    reduction must not hide a syntax error further on)."""
+    return _parser(StatementBuilder())
+
+
+def _parser(transformer) -> Lark:
     return Lark(GRAMMAR.read_text(encoding="utf-8"), parser="lalr", lexer="contextual",
                 start=["start", "operand"], cache=True, propagate_positions=False,
-                maybe_placeholders=False)
+                maybe_placeholders=False, transformer=transformer)
 
 
 @dataclass
@@ -177,6 +191,10 @@ def _computed_jump(text: str) -> ast.Statement | None:
 
 def _parse_tree(text: str) -> ast.Statement:
     try:
+        return building_parser().parse(text, start="start")
+    except (BasicError, UnexpectedInput):
+        pass                                # the tree parser names the error
+    try:
         tree = lark_parser().parse(text, start="start")
         return StatementBuilder().transform(tree)
     except VisitError as err:
@@ -216,6 +234,10 @@ def _operand(text: str):
 def parse_operand(text: str):
     """One expression alone -> its AST.  BasicError 7 when a whole expression is followed
     by more characters; a string where a number belongs is ERROR 18, anything else 6."""
+    try:
+        return building_parser().parse(text, start="operand")
+    except (BasicError, UnexpectedInput):
+        pass                                # the tree parser names the error
     try:
         return StatementBuilder().transform(lark_parser().parse(text, start="operand"))
     except VisitError as err:

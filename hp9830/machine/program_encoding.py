@@ -67,31 +67,29 @@ def _lex(text: str) -> list[tuple[str, str]]:
             out.append(("op", {"<>": "#", "↑": "^"}.get(op, op)))
             i = m.end()
         else:
-            rest = text[i:]
-            kw = _KEYWORD_INSIDE.match(rest)
-            kw = kw.group() if kw else None
-            fn = _FUNCTION_WORD.match(rest)
-            fn = fn.group() if fn else None
+            # a keyword where one starts, else a function word, FNx, or a variable
+            kw = _KEYWORD_INSIDE.match(text, i)
+            fn = None if kw else _FUNCTION_WORD.match(text, i)
             if kw:
-                out.append(("kw", kw))
-                i += len(kw)
+                out.append(("kw", kw.group()))
+                i = kw.end()
             elif fn:
-                out.append(("func", fn))
-                i += len(fn)
-            elif rest.startswith("FN") and len(rest) > 2 and rest[2].isalpha():
-                out.append(("fn", rest[2]))
+                out.append(("func", fn.group()))
+                i = fn.end()
+            elif text.startswith("FN", i) and len(text) > i + 2 and text[i + 2].isalpha():
+                out.append(("fn", text[i + 2]))
                 i += 3
             else:
-                name = rest[0]
-                j = 1
-                if j < len(rest) and rest[j].isdigit():
-                    name += rest[j]
+                name = text[i]
+                j = i + 1
+                if j < len(text) and text[j].isdigit():
+                    name += text[j]
                     j += 1
-                elif j < len(rest) and rest[j] == "$":
+                elif j < len(text) and text[j] == "$":
                     name += "$"
                     j += 1
                 out.append(("var", name))
-                i += j
+                i = j
     return out
 
 
