@@ -41,15 +41,15 @@ _NEAR_SQUARE = 1000
 
 def square_root(x: Decimal) -> Decimal:
     """SQR(x) as the firmware's digits come out: 0 for 0, ERROR 52 for x < 0."""
-    if not x:
-        return ZERO
-    if x.is_signed():
-        raise BasicError(52)
     e = x.adjusted()
     try:
         m = int(x * QUANTUM[11 - e])        # any product of two machine values
     except KeyError:
         m = int(_scaleb(x, 11 - e))
+    if m <= 0:                              # zero (of any exponent), or negative
+        if not m:
+            return ZERO
+        raise BasicError(52)
     # the radicand times five, shifted one digit (odd exponent) or two, rounded: R0 =
     # (5m + 5) // 10 = (m + 1) // 2, or (5m + 50) // 100 = (m + 10) // 20; its root scaled
     # to the routine's 12 digits is that of R0 * 2 * 10^12
