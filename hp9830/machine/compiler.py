@@ -68,6 +68,9 @@ ROM_STATEMENTS: dict[type, Callable] = {}
 #: assignment targets of the plug-in ROMs (the String ROM's A$, A$[i,j]): AST type ->
 #: setter(compiler, target) -> (value -> None)
 ROM_TARGETS: dict[type, Callable] = {}
+#: the String ROM's own compiler of a string assignment (it orders the subscripts' checks),
+#: returning None for the lines it leaves to ``_let``
+TEXT_LET: list[Callable] = []
 
 
 class Compiler:
@@ -141,6 +144,10 @@ class Compiler:
 
     def _let(self, index, st: ast.Let) -> Op:
         is_text = ast.is_text(st.targets[0])
+        if is_text and TEXT_LET:
+            op = TEXT_LET[0](self, st)
+            if op is not None:
+                return op
         value = self.x.text(st.value) if is_text else self.x.number(st.value)
         setters = [self.assigner(t) for t in st.targets]
         if len(setters) == 1:

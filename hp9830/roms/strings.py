@@ -12,7 +12,7 @@ from decimal import Decimal
 from typing import Callable
 
 from ..language import ast
-from ..machine.compiler import ROM_TARGETS, Compiler
+from ..machine.compiler import ROM_TARGETS, TEXT_LET, Compiler
 from ..machine.errors import BasicError
 from ..machine.expressions import (ROM_CONDITIONS, ROM_EXPRESSIONS, ROM_TEXTS, ExpressionCompiler,
                                    Num, Text)
@@ -57,10 +57,41 @@ def _string_value(x: ExpressionCompiler, node: ast.StrRef) -> Text:
     return lambda: var().substring(subscript(start()), subscript(end()))
 
 
+#: a string operand in two steps: its subscripts evaluated and checked (ERROR 42 for one
+#: below 1), which gives the step that reads the characters (ERROR 72 there)
+Staged = Callable[[], Text]
+
+
+def _staged(x: ExpressionCompiler, node) -> Staged:
+    """The String ROM works out the subscripts of every string operand of a comparison, a
+    POS or an assignment before it reads any of them: ``IF A$[6,3]>C$[0,1]``,
+    ``C$[0]=B$[5]`` and ``POS(B$[3,1],B$[0,1])`` are ERROR 42, the index below 1, not
+    the 72 of the first operand (firmware probe tests/firmware/control/string_order);
+    a PRINT list or LEN in an expression reads its operands one after the other."""
+    if not isinstance(node, ast.StrRef) or node.start is None:
+        text = x.text(node)
+        return lambda: text
+    var = x.m.string_var(node.name)
+    start = x.number(node.start)
+    end = x.number(node.end) if node.end is not None else None
+
+    def subscripts() -> Text:
+        s = subscript(start())
+        e = subscript(end()) if end is not None else None
+        if s < 1 or (e is not None and e < 1):
+            raise BasicError(42)
+        return lambda: var().substring(s, e)
+    return subscripts
+
+
 def _relation(x: ExpressionCompiler, node: ast.StrRelation) -> Callable[[], bool]:
-    left, right = x.text(node.left), x.text(node.right)
+    left, right = _staged(x, node.left), _staged(x, node.right)
     relation = RELATIONS[node.op]
-    return lambda: relation(left(), right())
+
+    def compare() -> bool:
+        read_left, read_right = left(), right()
+        return relation(read_left(), read_right())
+    return compare
 
 
 def _len(x: ExpressionCompiler, node: ast.StrLen) -> Num:
@@ -69,8 +100,12 @@ def _len(x: ExpressionCompiler, node: ast.StrLen) -> Num:
 
 
 def _pos(x: ExpressionCompiler, node: ast.StrPos) -> Num:
-    hay, needle = x.text(node.var), x.text(node.pattern)
-    return lambda: position(hay(), needle())
+    hay, needle = _staged(x, node.var), _staged(x, node.pattern)
+
+    def pos() -> Decimal:
+        read_hay, read_needle = hay(), needle()
+        return position(read_hay(), read_needle())
+    return pos
 
 
 def _val(x: ExpressionCompiler, node: ast.StrVal) -> Num:
@@ -90,7 +125,36 @@ def _target(compiler: Compiler, target: ast.StrRef) -> Callable[[str], None]:
     return lambda value: var().assign(value, subscript(start()), subscript(end()))
 
 
+def _text_let(compiler: Compiler, st: ast.Let) -> Callable[[], None] | None:
+    """A$[s,e]=B$[i,j]: the target's subscripts are checked first, then the value's, then
+    the value is read and stored (``_staged``); None for a line of several targets."""
+    if len(st.targets) != 1 or not isinstance(st.targets[0], ast.StrRef):
+        return None
+    target = st.targets[0]
+    value = _staged(compiler.x, st.value)
+    if target.start is None:
+        var = compiler.m.string_var(target.name)
+
+        def let_string() -> None:
+            read = value()
+            var().assign(read())
+        return let_string
+    var = compiler.m.string_var(target.name)
+    start = compiler.x.number(target.start)
+    end = compiler.x.number(target.end) if target.end is not None else None
+
+    def let_substring() -> None:
+        s = subscript(start())
+        e = subscript(end()) if end is not None else None
+        if s < 1 or (e is not None and e < 1):
+            raise BasicError(42)
+        read = value()
+        var().assign(read(), s, e)
+    return let_substring
+
+
 ROM_TEXTS[ast.StrRef] = _string_value
+TEXT_LET.append(_text_let)
 ROM_CONDITIONS[ast.StrRelation] = _relation
 ROM_EXPRESSIONS.update({ast.StrLen: _len, ast.StrPos: _pos, ast.StrVal: _val})
 ROM_TARGETS[ast.StrRef] = _target
