@@ -199,6 +199,12 @@ class DeviceStatements:
             self.printer.print_line(line, echo=False)
         if open_end:
             self.print_layout.send(lines[-1])
+        else:
+            # a WRITE that ends its line ends the display buffer's too: the next PRINT or
+            # DISP starts a fresh one (PRINT "Q"; WRITE (15,10)3 PRINT "P"; shows P, as
+            # after a DISP "D";), while one left open keeps it (firmware probe
+            # tests/firmware/display/write_display)
+            self.close_disp_line()
 
     def write_literals(self, select: Decimal, spec) -> None:
         """WRITE (sc,n) through a FORMAT with no numeric field: its literals and '/' are

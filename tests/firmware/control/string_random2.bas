@@ -1,0 +1,78 @@
+10 DIM A$[20],B$[30],C$[5],D$[72]
+20 A$="HELLO WORLD"
+30 B$="0123456789ABCDEF"
+40 C$="XY"
+50 D$=""
+60 PRINT C$;"|";LEN(A$);POS(B$,D$)
+70 D$[1]=A$[3*1]
+80 C$[2]="-"
+90 PRINT C$[3,2.5],A$[0.5+1];D$[2.5]
+100 A$[LEN(C$)+1,POS(B$,"A")]=C$
+110 D$=A$
+120 C$=""
+130 PRINT C$;"|";LEN(D$);POS(B$,A$[2,3])
+140 PRINT B$[LEN(C$)+1],B$;B$[2,LEN(B$)]
+150 A$[1.5]="-B E"
+160 PRINT C$;"|";LEN(D$);POS(A$,D$)
+170 A$=D$[2,9]
+180 C$[1]=D$[2.5]
+190 PRINT B$[LEN(C$)+1],D$[LEN(B$)];A$[POS(B$,"A"),POS(B$,"A")]
+200 IF C$<D$[1] THEN 205
+205 PRINT "T205"
+215 PRINT D$[POS(B$,"A")];"|";LEN(C$);POS(B$,C$)
+225 D$="90."
+235 PRINT "[";D$;"]",VAL(D$)
+245 PRINT B$[LEN(C$)+1,6];"|";LEN(B$);POS(B$,D$)
+255 PRINT A$[3*1];"|";LEN(B$);POS(B$,C$)
+265 PRINT A$[2,POS(B$,"A")],C$;B$[LEN(C$)+1]
+275 D$=B$[1]
+285 PRINT C$,A$;D$[LEN(B$),3*1]
+295 B$=A$[2]
+305 A$[POS(B$,"A"),1.5]=".99CC "
+315 C$[0.5+1]=""
+325 B$="A+B2-.E "
+335 A$[2.5]="9EA1AC"
+345 IF C$[POS(B$,"A")]<=D$[LEN(A$),LEN(C$)+1] THEN 350
+350 PRINT "T350"
+360 A$[1]=B$
+370 D$="926E4597"
+380 PRINT "[";D$;"]",VAL(D$)
+390 IF B$>=C$[LEN(B$),LEN(A$)] THEN 395
+395 PRINT "T395"
+405 PRINT B$[1],B$;D$[LEN(C$)+1,1.5]
+415 PRINT D$;"|";LEN(C$);POS(A$,A$[2,3])
+425 PRINT C$[2.5];"|";LEN(D$);POS(B$,B$[5,5])
+435 PRINT A$;"|";LEN(D$);POS(A$,B$[5,5])
+445 PRINT C$;"|";LEN(C$);POS(B$,B$[5,5])
+455 PRINT C$[LEN(A$),1.5],D$[1.5,1.5];C$[2,LEN(C$)+1]
+465 PRINT D$,C$[0.5+1];A$[3*1,0.5+1]
+475 PRINT D$;"|";LEN(A$);POS(A$,A$[2,3])
+485 A$[LEN(B$)]=D$[3*1,3*1]
+495 D$="799.8+.4"
+505 PRINT "[";D$;"]",VAL(D$)
+515 PRINT C$;"|";LEN(A$);POS(B$,D$)
+525 D$="-61.+"
+535 PRINT "[";D$;"]",VAL(D$)
+545 PRINT C$;"|";LEN(D$);POS(B$,C$)
+555 D$="BE9"
+565 PRINT A$[1,2.5];"|";LEN(C$);POS(B$,A$[2,3])
+575 B$[1,9]="C+-A91A."
+585 PRINT D$;"|";LEN(D$);POS(B$,C$)
+595 IF C$[3]<A$[2] THEN 600
+600 PRINT "T600"
+610 PRINT B$,C$[2.5,0.5+1];A$[2,LEN(A$)]
+620 D$="0"
+630 PRINT "[";D$;"]",VAL(D$)
+640 PRINT B$,B$;B$
+650 IF C$[POS(B$,"A"),0.5+1]#C$[LEN(C$)+1] THEN 655
+655 PRINT "T655"
+665 IF C$[POS(B$,"A"),1]#A$[LEN(C$)+1,LEN(A$)] THEN 670
+670 PRINT "T670"
+680 D$="544 83"
+690 PRINT "[";D$;"]",VAL(D$)
+700 PRINT A$;"|";LEN(C$);POS(A$,C$)
+710 PRINT B$[LEN(A$),LEN(A$)],B$[2,POS(B$,"A")];B$[LEN(C$)+1,0.5+1]
+720 PRINT C$[1],B$[0.5+1];D$[2.5]
+730 D$[LEN(C$)+1]=B$[1.5,2.5]
+740 A$=D$[0.5+1]
+750 END

@@ -1,0 +1,84 @@
+10 DIM A$[20],B$[30],C$[5],D$[72]
+20 A$="HELLO WORLD"
+30 B$="0123456789ABCDEF"
+40 C$="XY"
+50 D$=""
+60 B$[LEN(B$)]=B$[LEN(B$)]
+70 IF A$[1.5]=C$[2,POS(B$,"A")] THEN 75
+75 PRINT "T75"
+85 PRINT C$,B$[1.5];D$[0.5+1]
+95 PRINT A$;"|";LEN(C$);POS(B$,A$[2,3])
+105 PRINT D$[1];"|";LEN(B$);POS(B$,B$[5,5])
+115 PRINT C$[LEN(B$)];"|";LEN(D$);POS(A$,A$[2,3])
+125 PRINT C$,D$[POS(B$,"A")];A$[1,3*1]
+135 IF D$[POS(B$,"A")]>=C$[1,2.5] THEN 140
+140 PRINT "T140"
+150 IF B$[3*1,1.5]=A$ THEN 155
+155 PRINT "T155"
+165 IF C$#B$[1,LEN(A$)] THEN 170
+170 PRINT "T170"
+180 PRINT A$[0.5+1,2.5];"|";LEN(A$);POS(A$,B$[5,5])
+190 C$[3*1,12]=".E"
+200 B$="C1"
+210 D$="3582"
+220 PRINT "[";D$;"]",VAL(D$)
+230 PRINT B$[1];"|";LEN(C$);POS(B$,C$)
+240 PRINT D$;"|";LEN(A$);POS(A$,B$[5,5])
+250 D$[LEN(C$)+1,2]=" 1"
+260 D$=" 4104"
+270 PRINT "[";D$;"]",VAL(D$)
+280 PRINT D$;"|";LEN(C$);POS(A$,C$)
+290 PRINT B$[0.5+1,LEN(A$)];"|";LEN(D$);POS(B$,C$)
+300 PRINT B$;"|";LEN(B$);POS(A$,D$)
+310 D$[9]=A$[LEN(C$)+1]
+320 PRINT B$[2.5,LEN(A$)],C$[LEN(B$),10];A$
+330 PRINT D$[LEN(B$)];"|";LEN(B$);POS(B$,B$[5,5])
+340 A$[LEN(C$)+1]=B$[LEN(C$)+1,LEN(B$)]
+350 IF D$[1.5,3*1]<=B$ THEN 355
+355 PRINT "T355"
+365 B$=D$[12]
+375 IF B$<=B$[2.5] THEN 380
+380 PRINT "T380"
+390 PRINT C$;"|";LEN(A$);POS(A$,A$[2,3])
+400 PRINT A$[0.5+1];"|";LEN(B$);POS(A$,D$)
+410 A$=B$[LEN(B$),1]
+420 IF A$>=B$[9] THEN 425
+425 PRINT "T425"
+435 IF C$<=D$[LEN(A$),2.5] THEN 440
+440 PRINT "T440"
+450 PRINT C$,A$[POS(B$,"A"),3*1];D$
+460 PRINT A$[POS(B$,"A"),3*1],A$;B$
+470 PRINT C$[POS(B$,"A"),10];"|";LEN(B$);POS(A$,C$)
+480 D$="75"
+490 PRINT "[";D$;"]",VAL(D$)
+500 D$="1 1.1 "
+510 PRINT "[";D$;"]",VAL(D$)
+520 D$[0.5+1]=""
+530 D$="+7EE.10.E"
+540 PRINT "[";D$;"]",VAL(D$)
+550 PRINT D$;"|";LEN(C$);POS(B$,D$)
+560 PRINT C$[LEN(A$),LEN(B$)],A$[LEN(B$),1.5];C$
+570 PRINT A$;"|";LEN(D$);POS(A$,D$)
+580 C$[2,LEN(A$)]=A$[3*1,POS(B$,"A")]
+590 B$[7]=C$
+600 D$="E"
+610 PRINT "[";D$;"]",VAL(D$)
+620 PRINT D$[POS(B$,"A"),LEN(B$)],D$[POS(B$,"A"),POS(B$,"A")];D$
+630 D$="1+8E7 E"
+640 PRINT "[";D$;"]",VAL(D$)
+650 PRINT A$[3*1];"|";LEN(B$);POS(A$,A$[2,3])
+660 D$="+C. 9+"
+670 D$=B$[1]
+680 D$="7.9855-+"
+690 PRINT "[";D$;"]",VAL(D$)
+700 PRINT D$;"|";LEN(D$);POS(B$,C$)
+710 PRINT A$,D$[LEN(A$)];A$[1]
+720 PRINT A$[1];"|";LEN(C$);POS(B$,A$[2,3])
+730 A$=" -.A+ B"
+740 IF A$[POS(B$,"A"),1]<=A$[1.5,3*1] THEN 745
+745 PRINT "T745"
+755 D$="16989E"
+765 PRINT "[";D$;"]",VAL(D$)
+775 B$[2.5,2.5]=" 11.AB"
+785 PRINT B$;"|";LEN(D$);POS(A$,B$[5,5])
+795 END
