@@ -289,7 +289,8 @@ class Compiler:
     def _input(self, index, st: ast.Input) -> Op:
         targets = [(ast.is_text(t), self.assigner(t)) for t in st.targets]
         m = self.m
-        return lambda: m.input(targets)
+        number = self.line_number(index)
+        return lambda: m.input(targets, number)
 
     def _read(self, index, st: ast.Read) -> Op:
         targets = [(ast.is_text(t), self.assigner(t)) for t in st.targets]

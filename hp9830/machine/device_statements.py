@@ -5,6 +5,8 @@ the printer, display and plotter are the devices attached to the machine.
 """
 from __future__ import annotations
 
+import re
+
 from decimal import Decimal
 from typing import Callable
 
@@ -229,8 +231,9 @@ class DeviceStatements:
             if not keep_shown:
                 self.close_disp_line()
 
-    def input(self, targets) -> None:
-        """INPUT: the prompt, then the keyboard's answers stored one target after another."""
+    def input(self, targets, line: int | None = None) -> None:
+        """INPUT: the prompt, then the keyboard's answers stored one target after another
+        (an INPUT with a string in its list is the String ROM's: ``_string_rom_answer``)."""
         remaining = list(targets)
         self.end_open_print_line(keep_shown=True)
         self.display.show(self.close_disp_line() + "?")
@@ -248,6 +251,11 @@ class DeviceStatements:
                 raise ScriptError(f"keyboard script line {action.line}: the machine waits for INPUT "
                                   f"but the script gives @{action.kind.upper()}")
             self.display.type_keys(action.text)
+            if any(is_text for is_text, _ in remaining):
+                prompt = self._string_rom_answer(action.text, remaining, line)
+                if remaining:
+                    self.display.show(prompt)
+                continue
             pieces = split_answer(action.text)
             prompt = "?"
             while pieces and remaining:
@@ -269,6 +277,72 @@ class DeviceStatements:
             if remaining:
                 self.display.show(prompt)
         self.display.show("")       # EXECUTE takes the answer off the display
+
+
+    def _string_rom_answer(self, text: str, remaining: list, line: int | None) -> str:
+        """One answer line for an INPUT with a string in its list (the String ROM reads it;
+        firmware probes tests/firmware/input/string_answers*): a string target first in
+        the line takes the line up to a quote (``A,B`` is A,B; leading blanks kept); a
+        quoted string anywhere takes what the quotes hold (``1,"R S"``, ``"AB",5``); an
+        unquoted one after a comma is ERROR 19.  A number is the value up to the next comma:
+        not a number ERROR 77, anything after the number ERROR 14 (``7X`` stores 7 first),
+        malformed ERROR 11-13.  At an error or the line's end the targets left are asked
+        for again; a string longer than its DIM is ERROR 74 with the line, asked again.
+        Values beyond the last target are ignored.  Returns the prompt shown then."""
+        pos, first = 0, True
+        while remaining:
+            is_text, setter = remaining[0]
+            if pos >= len(text) and (first or not is_text):
+                return "?"
+            try:
+                if pos >= len(text):
+                    raise BasicError(19)        # 3, and nothing for the string after it
+                if is_text:
+                    if text[pos] == '"':
+                        end = text.find('"', pos + 1)
+                        end = len(text) if end < 0 else end
+                        value, pos = text[pos + 1:end], end + 1
+                    elif first:
+                        end = text.find('"', pos)
+                        value, pos = text[pos:len(text) if end < 0 else end], len(text)
+                    else:
+                        raise BasicError(19)
+                    try:
+                        setter(self.keyboard.typed(value))
+                    except BasicError as err:
+                        if err.code != 74:
+                            err.in_answer = True
+                            raise
+                        message = BasicError(74, line).message()
+                        self.display.show(message)
+                        return message + "  ?"
+                    remaining.pop(0)
+                else:
+                    comma = text.find(",", pos)
+                    end = len(text) if comma < 0 else comma
+                    piece, pos = text[pos:end], end
+                    value = answer_number(piece)
+                    if value is None:
+                        raise BasicError(77)
+                    store_answer(setter, value)
+                    remaining.pop(0)
+                    if not _WHOLE_NUMBER.fullmatch("".join(piece.split()).upper()):
+                        raise BasicError(14)
+            except BasicError as err:
+                if getattr(err, "in_answer", False):
+                    raise
+                self.display.show(f"ERROR {err.code}")
+                return f"ERROR {err.code}  ?"
+            if pos < len(text) and text[pos] == ",":
+                pos += 1
+                first = False
+            else:
+                pos = len(text)
+        return "?"
+
+
+#: a typed number and nothing else (an INPUT answer read by the String ROM)
+_WHOLE_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d*)(E[+-]?\d+)?")
 
 
 def store_answer(setter, value) -> None:

@@ -154,7 +154,7 @@ class OperatorPanel:
     def command(self, text: str, halt: Halt) -> Optional[int]:
         """A typed command or keyboard-mode statement after EXECUTE."""
         typed = squeeze(text)
-        self.display.type_keys(text.strip())
+        self.display.type_keys(text.rstrip())     # a blank typed first is shown (input/string_answers3)
         command = parse_command(typed)
         if command is not None:
             return self.command_typed(command, halt)
@@ -170,6 +170,9 @@ class OperatorPanel:
         except BasicError as err:
             try:
                 st = parse_statement("DISP" + typed)
+                # the values typed are shown on a line of their own: one a calculation left
+                # open (3, typed) is not continued (firmware probe input/string_answers3)
+                self.close_disp_line()
             except BasicError as shown:
                 # no statement and no expression: a line that does not begin with a
                 # letter is read as the list of values to show, so its error is that

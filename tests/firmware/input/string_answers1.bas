@@ -1,0 +1,26 @@
+10 DIM A$[12],B$[12]
+20 INPUT A$
+30 PRINT "1[";A$;"]";LEN(A$)
+40 INPUT A$
+50 PRINT "2[";A$;"]";LEN(A$)
+60 INPUT A$
+70 PRINT "3[";A$;"]";LEN(A$)
+80 INPUT A$
+90 PRINT "4[";A$;"]";LEN(A$)
+100 INPUT A$,X
+110 PRINT "5[";A$;"]";X
+120 INPUT X,A$
+130 PRINT "6[";A$;"]";X
+140 INPUT A$,B$
+150 PRINT "7[";A$;"][";B$;"]"
+160 INPUT X,A$,Y
+170 PRINT "8[";A$;"]";X;Y
+180 A$="XYZ"
+190 INPUT A$[2]
+200 PRINT "9[";A$;"]"
+210 INPUT A$[2,3]
+220 PRINT "10[";A$;"]"
+230 INPUT A$,B$
+240 PRINT "11[";A$;"][";B$;"]"
+250 PRINT "END"
+260 END

@@ -1,0 +1,21 @@
+10 DIM A$[12],B$[12]
+20 INPUT X,A$
+30 PRINT "1[";A$;"]";X
+40 INPUT A$,X
+50 PRINT "2[";A$;"]";X
+60 INPUT X,A$
+70 PRINT "3[";A$;"]";X
+80 INPUT A$,B$
+90 PRINT "4[";A$;"][";B$;"]"
+100 INPUT X,A$
+110 PRINT "5[";A$;"]";X
+120 INPUT A$,X,Y
+130 PRINT "6[";A$;"]";X;Y
+140 INPUT X,Y,A$
+150 PRINT "7[";A$;"]";X;Y
+160 INPUT A$
+170 PRINT "8[";A$;"]";LEN(A$)
+180 INPUT A$
+190 PRINT "9[";A$;"]";LEN(A$)
+200 PRINT "END"
+210 END
