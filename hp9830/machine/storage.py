@@ -104,9 +104,7 @@ def element_reader(array: Callable[[], NumArray],
             if a is None:
                 a = array()
             r = i()
-            k = _SMALL.get(r)
-            if k is None:
-                k = subscript(r)
+            k = _SMALL.get(r) or subscript(r)       # (0 is no subscript either way)
             if not 1 <= k <= a.work_rows or a.work_cols != 1:
                 value = a.cells[place(a, r)]            # ERROR 42, or a redimensioned row
             else:
@@ -121,14 +119,9 @@ def element_reader(array: Callable[[], NumArray],
         a = found.get(name)
         if a is None:
             a = array()
-        r = i()
-        k = _SMALL.get(r)
-        if k is None:
-            k = subscript(r)
-        c = j()
-        n = _SMALL.get(c)
-        if n is None:
-            n = subscript(c)
+        r, c = i(), j()
+        k = _SMALL.get(r) or subscript(r)
+        n = _SMALL.get(c) or subscript(c)
         cols = a.work_cols
         if not (1 <= k <= a.work_rows and 1 <= n <= cols):
             raise BasicError(42)
