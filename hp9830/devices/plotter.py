@@ -93,8 +93,8 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
   move to x = 9999, y < 16 selects colour y and does not move; colour 0 keeps the pen
   up for good), which no real 9862A has (tests/plotter_firmware/README.md).
 * ERROR 81 [card]: a part of the line or space vector (distortion included) over
-  18.4 % of 10000/0.6 units, checked before each is set, the line first; an aspect
-  of 0 is the machine's ERROR 103 and 100, then 81 (``label_params``); a CPLOT move too large for the
+  18.4 % of 10000/0.6 units, each part checked before it is set (``label_params``);
+  an aspect of 0 is the machine's ERROR 103 and 100, then 81; a CPLOT move too large for the
   ROM's 16-bit arithmetic (see ``cplot``).  LABEL with a size and CPLOT raise
   the pen before they check.
 * OFFSET also shifts the axes' crossing, start and a given end
@@ -411,23 +411,36 @@ class Plotter9862A:
         if angle is None:
             angle, unit = (0 if angle_rad is None else angle_rad), "RAD"
         cell = CharacterCell.from_label(h, a if a != 0 else Decimal(1), _dec(angle), d, unit)
-        # each vector is checked, then set: the line, then the space; a part across or up
-        # (distortion included) beyond 18.4 % of 10000/0.6 units is ERROR 81, what was
-        # set before staying in force (a space too wide leaves the new line and the old
-        # space); (4, 0.2) at 90 radians is drawn, its space's parts -1494 and 2980 units
-        # (firmware probes rom_rules/size_error_run, fuzz_err_502, _523, _532)
+        # the four parts are each checked, then set: line up, space up, then the parts
+        # across, where the distortion is: space, line; a part beyond 18.4 % of 10000/0.6
+        # units is ERROR 81, the parts set before it staying in force with the old ones
+        # after it: (10, 0.5, 10°) leaves the new line up and space up; a line too wide
+        # across (2 % at 90° with distortion 10) leaves the new space; 20 % at 45° is
+        # drawn (firmware probes rom_rules/size_error_run, size_limits, fuzz_err_5xx)
         limit = SIZE_LIMIT_PCT * UNITS_PER_PERCENT
-        if any(abs(v) > limit for v in cell.line_exact):
-            raise BasicError(81)
-        self.cell = CharacterCell(space=self.cell.space, line=cell.line)
-        if a == 0:
-            # h/0 is the machine's ERROR 103 (the largest number), its product with the
-            # units per percent ERROR 100, then the space is too wide (size_error_run)
-            self.arith.mul(self.arith.div(h, a), UNITS_PER_PERCENT)
-            raise BasicError(81)
-        if any(abs(v) > limit for v in cell.space_exact):
-            raise BasicError(81)
-        self.cell = cell
+        (sx, sy), (lx, ly) = self.cell.space, self.cell.line
+        (ex_sx, ex_sy), (ex_lx, ex_ly) = cell.space_exact, cell.line_exact
+        for part, exact in (("ly", ex_ly), ("sy", ex_sy), ("sx", ex_sx), ("lx", ex_lx)):
+            if a == 0 and part == "sy":
+                # h/0 is the machine's ERROR 103 (the largest number), its product with
+                # the units per percent ERROR 100: a space too large but where the sine
+                # is 0 (size_error_run)
+                self.arith.mul(self.arith.div(h, a), UNITS_PER_PERCENT)
+                if exact != 0:
+                    raise BasicError(81)
+            elif a == 0 and part == "sx":
+                raise BasicError(81)
+            elif abs(exact) > limit:
+                raise BasicError(81)
+            if part == "ly":
+                ly = cell.line[1]
+            elif part == "sy":
+                sy = cell.space[1] if a != 0 else 0
+            elif part == "sx":
+                sx = cell.space[0]
+            else:
+                lx = cell.line[0]
+            self.cell = CharacterCell(space=(sx, sy), line=(lx, ly))
 
     def label(self, text: str, open_: bool = False, listed: bool = False) -> None:
         """LABEL list: draw ``text`` from the pen position, then CR LF unless ``open_``.
