@@ -93,7 +93,8 @@ Geometry (sources in brackets: reference = shared/reference/hp9830-basic.md):
   move to x = 9999, y < 16 selects colour y and does not move; colour 0 keeps the pen
   up for good), which no real 9862A has (tests/plotter_firmware/README.md).
 * ERROR 81 [card]: a part of the line or space vector (distortion included) over
-  18.4 % of 10000/0.6 units, each part checked before it is set (``label_params``);
+  3072 units (about 18.4 % of 10000/0.6), each part checked before it is set
+  (``label_params``);
   an aspect of 0 is the machine's ERROR 103 and 100, then 81; a CPLOT move too large for the
   ROM's 16-bit arithmetic (see ``cplot``).  LABEL with a size and CPLOT raise
   the pen before they check.
@@ -127,7 +128,9 @@ Number = Union[Decimal, int, float]
 SELECT_CODE = 14
 TIC_UNITS = 48
 INT16_MAX = 32767
-SIZE_LIMIT_PCT = Decimal("18.4")
+#: the largest part of a character vector LABEL takes, in whole units (the card's 18.4 %
+#: of the paper; 18.43 % of 10000/0.6 is 3072 and is taken, 18.5 % is ERROR 81)
+PART_LIMIT = 3072
 SHEET_INCHES = (15.0, 10.0)
 
 #: the mainframe's 12-digit arithmetic truncates (oracle: 2/3-0.666666666667 = -1E-12)
@@ -412,12 +415,12 @@ class Plotter9862A:
             angle, unit = (0 if angle_rad is None else angle_rad), "RAD"
         cell = CharacterCell.from_label(h, a if a != 0 else Decimal(1), _dec(angle), d, unit)
         # the four parts are each checked, then set: line up, space up, then the parts
-        # across, where the distortion is: space, line; a part beyond 18.4 % of 10000/0.6
-        # units is ERROR 81, the parts set before it staying in force with the old ones
+        # across, where the distortion is: space, line; a part beyond 3072 units (18.43 %
+        # is drawn, 18.5 % is not) is ERROR 81, the parts set before it staying in force with the old ones
         # after it: (10, 0.5, 10°) leaves the new line up and space up; a line too wide
         # across (2 % at 90° with distortion 10) leaves the new space; 20 % at 45° is
         # drawn (firmware probes rom_rules/size_error_run, size_limits, fuzz_err_5xx)
-        limit = SIZE_LIMIT_PCT * UNITS_PER_PERCENT
+        limit = PART_LIMIT
         (sx, sy), (lx, ly) = self.cell.space, self.cell.line
         (ex_sx, ex_sy), (ex_lx, ex_ly) = cell.space_exact, cell.line_exact
         for part, exact in (("ly", ex_ly), ("sy", ex_sy), ("sx", ex_sx), ("lx", ex_lx)):
@@ -430,7 +433,7 @@ class Plotter9862A:
                     raise BasicError(81)
             elif a == 0 and part == "sx":
                 raise BasicError(81)
-            elif abs(exact) > limit:
+            elif abs(round_unit(exact)) > limit:
                 raise BasicError(81)
             if part == "ly":
                 ly = cell.line[1]
