@@ -96,14 +96,14 @@ RUNAWAY = Path(__file__).parent / "firmware" / "memory" / "runaway"
 
 def test_runaway_gosub_depths_against_the_firmware() -> None:
     """firmware/memory/runaway/rw1: the depth each runaway GOSUB segment reaches and the line
-    of its ERROR 2 (a longer expression, a DEF FN call, a GOSUB k OF ...), and ws1: what
-    eleven statements need, all but the one with three levels of parentheses (README)."""
+    of its ERROR 2 (a longer expression, a DEF FN call, a GOSUB k OF ...), and ws1, ws2:
+    what 22 statements need (README)."""
     from hp9830.devices.keyboard import Keyboard
     from hp9830.runner import run_program
 
     def errors(states):
         return [s for i, s in enumerate(states) if s.startswith("ERROR") and (i == 0 or states[i - 1] != s)]
-    for name, off in (("rw1", ()), ("ws1", (3,))):
+    for name, off in (("rw1", ()), ("ws1", ()), ("ws2", ())):
         result = run_program((RUNAWAY / f"{name}.bas").read_text(),
                              Keyboard.from_file(RUNAWAY / f"{name}.inputs"))
         got = result.printer.splitlines()

@@ -45,7 +45,9 @@ class DeviceStatements:
         for kind, value, sep in items:
             if kind == "num":
                 v = value()
-                self.last_number = v
+                # RES is the last number printed, at once (``PRINT 10/7,RES`` prints 1.429
+                # twice) and in a program too (firmware probe control/res_items)
+                self.last_number = self.res = v
                 if before_number is not None:
                     before_number(layout)
                 layout.number(format_number(v, fmt))

@@ -16,8 +16,12 @@ elements taking most of the memory), counted from ``N=N+1``'s 26 words
   ``X=FNB(N)`` with ``FNB(Y)=Y`` 37, ``X=1+FNA(N)`` 43, ``X=FNC(N)`` with
   ``FNC(Z)=1+(2+(3+Z))`` 48; while its argument is evaluated: 6 -- ``X=FNA(FNA(N))`` 46.
 
-One probe is off: ``X=1+(2+(3+(4+N)))`` needs 46 on the firmware, 38 here (a third
-parenthesis level costs more than this count says).  Only assignments and IF are counted;
+* array subscripts: 3 -- ``X=A[N-N+1]`` 28;
+* constants waiting for their operator beyond three: 8 words for each two --
+  ``X=1+(2+(3+(4+N)))`` 46 and ``X=1+(2+(3+(4+(5+N))))`` 50, where ``X=N+(N+(N+(N+N)))``
+  needs the 38 of the count (firmware probe ``ws2``).
+
+Only assignments and IF are counted;
 the other statements keep the 26 words of any statement that evaluates an expression.
 """
 from __future__ import annotations
@@ -28,6 +32,14 @@ from ..language import ast
 from .memory import STATEMENT_WORKSPACE_WORDS
 
 OPERAND_AND_OPERATOR = 3
+#: an array's subscripts being evaluated (``X=A[N-N+1]`` 28)
+SUBSCRIPT = 3
+#: constants pending beyond the first three take 8 words for each two
+#: (``X=1+(2+(3+(4+N)))`` 46, ``X=1+(2+(3+(4+(5+N))))`` 50, where ``N+(N+(N+(N+N)))``
+#: is 38 as counted)
+CONSTANT_SLOTS = 3
+CONSTANT_BLOCK = 2
+CONSTANT_BLOCK_WORDS = 8
 PARENTHESIS = 1
 FUNCTION = 3
 ASSIGNMENT = 3
@@ -41,32 +53,37 @@ FN_DEPTH = 8
 Definitions = Callable[[str], Optional[ast.Def]]
 
 
-def _peak(node, pending: int, defs: Definitions, depth: int) -> int:
-    """The most words pending while ``node`` is evaluated, ``pending`` outside it."""
+def _peak(node, pending: int, defs: Definitions, depth: int, constants: int = 0) -> int:
+    """The most words pending while ``node`` is evaluated, ``pending`` outside it
+    (``constants`` of them constants waiting for their operator)."""
     if isinstance(node, ast.Paren):
-        return _peak(node.inner, pending + PARENTHESIS, defs, depth)
+        return _peak(node.inner, pending + PARENTHESIS, defs, depth, constants)
     if isinstance(node, ast.Binary):
-        return max(_peak(node.left, pending, defs, depth),
-                   _peak(node.right, pending + OPERAND_AND_OPERATOR, defs, depth))
+        waiting = constants + isinstance(node.left, ast.Num)
+        return max(_peak(node.left, pending, defs, depth, constants),
+                   _peak(node.right, pending + OPERAND_AND_OPERATOR, defs, depth, waiting))
     if isinstance(node, ast.Unary):
-        return _peak(node.operand, pending + 1, defs, depth)
+        return _peak(node.operand, pending + 1, defs, depth, constants)
     if isinstance(node, (ast.Call, ast.FcCall)):
-        return _peak(node.arg, pending + FUNCTION, defs, depth)
+        return _peak(node.arg, pending + FUNCTION, defs, depth, constants)
     if isinstance(node, ast.Call2):
-        return max(_peak(node.left, pending + FUNCTION, defs, depth),
-                   _peak(node.right, pending + FUNCTION + OPERAND_AND_OPERATOR, defs, depth))
+        return max(_peak(node.left, pending + FUNCTION, defs, depth, constants),
+                   _peak(node.right, pending + FUNCTION + OPERAND_AND_OPERATOR, defs, depth, constants))
     if isinstance(node, ast.Element):
         peak = pending
         for k, sub in enumerate(node.subscripts):
-            peak = max(peak, _peak(sub, pending + PARENTHESIS + k * OPERAND_AND_OPERATOR, defs, depth))
+            peak = max(peak, _peak(sub, pending + SUBSCRIPT + k * OPERAND_AND_OPERATOR, defs, depth,
+                                   constants))
         return peak
     if isinstance(node, ast.FnCall):
-        peak = _peak(node.arg, pending + FN_ARGUMENT, defs, depth)
+        peak = _peak(node.arg, pending + FN_ARGUMENT, defs, depth, constants)
         definition = defs(node.letter)
         if definition is not None and definition.body is not None and depth < FN_DEPTH:
-            peak = max(peak, _peak(definition.body, pending + FN_BODY, defs, depth + 1))
+            peak = max(peak, _peak(definition.body, pending + FN_BODY, defs, depth + 1, constants))
         return max(peak, pending + FN_BODY)
-    return pending                          # an operand: a constant, a variable, a string ...
+    # an operand: a constant, a variable, a string ...
+    extra = max(0, constants - CONSTANT_SLOTS)
+    return pending + CONSTANT_BLOCK_WORDS * -(-extra // CONSTANT_BLOCK)
 
 
 def statement_need(statement, defs: Definitions) -> int | None:
