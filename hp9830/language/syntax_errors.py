@@ -150,6 +150,9 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
             code = operand_error(target_text) if operand_error is not None else None
             if code == 6 and re.search(r"[0-9.]E(?![+-]?[0-9])", target_text):
                 code = 11           # the constant 3E with no exponent is read first
+            if code == 18 and re.match(r"[A-Z][0-9]?[-+*/^<>#]\$", target_text):
+                code = 6            # A>$B=..., A#$[2,3]=...: no operand after the operator
+                                    # ($ begins none; firmware probe entry/ee_strings1)
             if code in (6, 11, 12, 13):
                 return code
         if target is None or pos <= target.end():
@@ -181,8 +184,9 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
         code = _mat_error(text, pos, expected)
         if code:
             return code
-    if keyword == "IF" and re.match(r"IF[A-Z]\$(\[[^]]*\])?$", text[:pos]) and text[pos:pos + 4] == "THEN":
-        return 70                        # a string where IF needs a relation
+    if keyword == "IF" and re.match(r"IF[A-Z]\$(\[[^]]*\])?$", text[:pos]) and text[pos:pos + 1] not in "=#<>":
+        return 70                        # a string where IF needs a relation: IF A$ THEN,
+                                         # IF A$+=B$, IF A$[1,1]"#X" (probe entry/ee_strings1)
     if keyword == "ENTER" and text.startswith("FOR", pos):
         return 16
     if keyword == "DATA":
