@@ -136,6 +136,10 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
         # a whole list, then more: a separator where no item follows is 6, anything else
         # is the missing separator (PRINT 1 PRINT, PRINT A$+B$: ERROR 8)
         return 6 if text[pos] in ",;" else 8
+    if keyword == "WRITE" and 0 < pos < len(text) and before is None \
+            and re.search(r"[A-Z]\$(\[[^]]*\])?$", text[:pos]) and text[pos] not in ",;":
+        return 8                    # WRITE (15,10)A$X, A$[1]X: the String ROM's list, PRINT's error
+                                    # for a missing separator (probe entry/ee_strings2)
     if keyword in ("WRITE", "OUTPUT") and 0 < pos < len(text) and before is None:
         return 6                    # WRITE (15,900);  WRITE (15,900)X;;  WRITE (15,10)A B
     if keyword in ("WRITE", "OUTPUT", "LABEL") and {"INT", "STAR"} <= expected:

@@ -1,0 +1,14 @@
+1 END
+2 DIM A$[20],B$[20]
+10 PRINT A$(1)
+20 A$(2,3)="X"
+30 IF A$(1)="A" THEN 10
+40 X=LEN(A$(1))
+50 DISP A$(1,2)
+60 READ A$(1)
+70 INPUT A$(2)
+80 B$=A$(1,2)
+90 WRITE (15,10)A$(1,2)
+100 X=POS(A$(1),B$)
+110 PRINT A$(1];B$[2)
+120 PRINT 1
