@@ -85,8 +85,9 @@ def test_the_common_block_holds_its_data_words_and_is_error_34_by_them():
     are ERROR 34 though their 32 and 33 words with names would fit the 33 of the area;
     the arrays and strings of a program that stopped there are ERROR 41 when typed.
     ``COM X,Y,Z,W,V`` reads the block's words as numbers laid out otherwise (X from A's
-    header and A[1], ...): those lines, and the values a later RUN finds after it, are
-    not modelled and are left out."""
+    header and A[1], ...) and writes nothing: the next RUN of the first layout finds A's
+    values again.  The numbers read through the other layout, and C after an ERROR 34
+    run whose H$ header took one of its words, are not modelled and are left out."""
     drive = CassetteDrive(TapeImage.read(COM / "c3.tape"))
     result = run_program((COM / "c3.bas").read_text(), Keyboard.from_file(COM / "c3.inputs"), tape=drive)
     firmware = (COM / "c3.display.txt").read_text().splitlines()
@@ -94,4 +95,7 @@ def test_the_common_block_holds_its_data_words_and_is_error_34_by_them():
     errors = [s for s in result.display if s.startswith("ERROR 34")]
     assert errors == [s for s in firmware if s.startswith("ERROR 34")]
     want = (COM / "c3.printer.txt").read_text().splitlines()
-    assert result.printer.splitlines()[:39] == want[:39]
+    got = result.printer.splitlines()
+    assert len(got) == len(want)
+    assert [g for k, g in enumerate(got) if k not in range(39, 44) and k != 87] == \
+        [w for k, w in enumerate(want) if k not in range(39, 44) and k != 87]

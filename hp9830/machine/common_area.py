@@ -124,7 +124,10 @@ def keep_common(machine) -> None:
             value = None if var is None else list(var.cells)
         else:
             value = None
-        if place < len(machine.common):
+        unset = value is None or (kind[0] == "array" and all(v is None for v in value))
+        if place < len(machine.common) and unset and machine.common[place][0] != kind:
+            continue                        # read as another layout, never written: the
+        if place < len(machine.common):     # area's words are as they were (tape/com/c3)
             machine.common[place] = (kind, value)
     machine.common_names = []
     update_held_words(machine)
