@@ -166,6 +166,9 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
     if keyword in ("DIM", "COM") and (pos == len(keyword) or text[pos - 1] == ","):
         return 26                   # DIM, COM 5, COM A,: no variable where one belongs
     if keyword in ("DIM", "COM"):
+        if re.search(r"[A-Z]\$$", text[:pos]) and text[pos:pos + 1] not in "[(":
+            return 17               # DIM A$+[20], DIM A$2$[0]: a string without its length
+                                    # (firmware probe entry/ee_strings4)
         if "INT" in expected:
             return 4                # DIM A[, DIM A[], DIM A[-1], DIM A[N]: no bound
         if before is None:
