@@ -89,3 +89,20 @@ def test_an_accumulation_keeps_the_general_assignments_errors() -> None:
     result = run("10 X=X+1\n20 END\n")
     assert result.error == "ERROR 40 IN LINE 10"
     assert printed("10 X=5\n20 X=X-2\n30 X=X*X\n40 X=X/3\n50 PRINT X\n60 END\n") == ["3"]
+
+
+@pytest.mark.parametrize("expression, variable", [
+    ("SQR(V)*0.5", "2"), ("ABS(V)*3", "-2.5"), ("SQR(ABS(V))", "-16"), ("INT(V)*0", "7.5"),
+    ("SQR(V)*1E99", "1E10"), ("SQR(V)*1E-99", "1E-10")])
+def test_a_function_of_a_function_of_a_variable(expression: str, variable: str) -> None:
+    """f(g(V)) in one closure against the same through a parenthesised operand (the
+    general way), recoverable errors included."""
+    fused = run(f"10 FLOAT 11\n20 V={variable}\n30 X={expression}\n40 PRINT X\n50 END\n")
+    general = run(f"10 FLOAT 11\n20 V={variable}\n30 X={expression.replace('V', '(V+0)')}\n"
+                  "40 PRINT X\n50 END\n")
+    assert (fused.printer, fused.display, fused.error) == (general.printer, general.display, general.error)
+
+
+def test_a_function_of_a_function_of_an_unset_variable_is_error_40() -> None:
+    assert run("10 X=SQR(Q)*0.5\n20 END\n").error == "ERROR 40 IN LINE 10"
+    assert run("10 Q=-4\n20 X=SQR(Q)*0.5\n30 END\n").error == "ERROR 52 IN LINE 20"

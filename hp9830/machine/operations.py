@@ -179,7 +179,11 @@ def function(f: Callable[[Decimal], Decimal], arg: Operand, scalars: dict[str, D
                 return f(x)
             except Recoverable as r:
                 return recover(r.code, r.value)
+        of_var.function_of_var = (f, name)      # type: ignore[attr-defined]
         return of_var
+    inner = getattr(arg[1], "function_of_var", None) if arg[0] == "expr" else None
+    if inner is not None:
+        return _function_of_function(f, *inner, scalars, recover)
     value = reader(scalars, arg)
 
     def of_expr() -> Decimal:
@@ -188,6 +192,26 @@ def function(f: Callable[[Decimal], Decimal], arg: Operand, scalars: dict[str, D
         except Recoverable as r:
             return recover(r.code, r.value)
     return of_expr
+
+
+def _function_of_function(f: Callable[[Decimal], Decimal], g: Callable[[Decimal], Decimal],
+                          name: str, scalars: dict[str, Decimal], recover: Recover) -> Num:
+    """f(g(V)) for a simple variable V (``SQR(I)*0.5``): one closure, each function's
+    recoverable error substituted where it happens, as the two closures would."""
+    def of_function() -> Decimal:
+        try:
+            x = scalars[name]
+        except KeyError:
+            raise BasicError(40) from None
+        try:
+            x = g(x)
+        except Recoverable as r:
+            x = recover(r.code, r.value)
+        try:
+            return f(x)
+        except Recoverable as r:
+            return recover(r.code, r.value)
+    return of_function
 
 
 def square(arg: Operand, scalars: dict[str, Decimal], recover: Recover) -> Num:
