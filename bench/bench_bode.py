@@ -4,9 +4,10 @@
 their PNG and SVG files written) in a fresh process, its CPU time read from the child's
 resource usage, against 200 000 passes of ``x = x + Decimal(i).sqrt() * half`` in plain
 Python ``decimal`` with a 12-digit context (the loop of ``bench_interpreter.py``).
-Target: BODE <= 1.5 x the loop.
+Target: BODE <= 1.5 x the loop.  Each runs ``--repeat`` times (3), interleaved, and the
+best time of each is compared.
 
-Run: ``python bench/bench_bode.py [--passes N]``.
+Run: ``python bench/bench_bode.py [--passes N] [--repeat K]``.
 """
 from __future__ import annotations
 
@@ -39,9 +40,14 @@ def bode_cpu_seconds() -> float:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--passes", type=int, default=200_000, help="plain loop passes (200000)")
+    parser.add_argument("--repeat", type=int, default=3,
+                        help="interleaved runs of each; the best of each is compared (3)")
     args = parser.parse_args(argv)
-    loop = python_loop(args.passes)
-    bode = bode_cpu_seconds()
+    # interleaved, the best of each: a busy machine slows some runs, never speeds one up
+    loop = bode = float("inf")
+    for _ in range(max(1, args.repeat)):
+        loop = min(loop, python_loop(args.passes))
+        bode = min(bode, bode_cpu_seconds())
     ratio = bode / loop
     print(f"BODE (four diagrams, PNGs written) {bode:8.3f} s CPU")
     print(f"plain loop of {args.passes} passes  {loop:8.3f} s CPU")

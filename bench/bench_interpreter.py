@@ -4,10 +4,11 @@
    by ``hp9830.run`` (start-up subtracted, CPU time), against the same computation as a
    plain Python ``decimal`` loop with a 12-digit context set once.  The interpreter's
    result must equal the machine's arithmetic unit (``hp9830.numbers``) driven directly.
-   Target: interpreter <= 3 x the plain loop.
+   Target: interpreter <= 3 x the plain loop.  Each loop runs ``--repeat`` times (3),
+   interleaved, and the best time of each is compared.
 2. ``hp9830 run`` of a 3-line program in a fresh process, best of 5.  Target <= 0.5 s.
 
-Run: ``python bench/bench_interpreter.py [--passes N] [--profile]``; ``--profile``
+Run: ``python bench/bench_interpreter.py [--passes N] [--repeat K] [--profile]``; ``--profile``
 adds the interpreter's top cProfile costs.
 """
 from __future__ import annotations
@@ -116,10 +117,16 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--passes", type=int, default=200_000, help="loop passes (200000)")
     parser.add_argument("--profile", action="store_true", help="print the top cProfile costs")
+    parser.add_argument("--repeat", type=int, default=3,
+                        help="interleaved runs of each loop; the best of each is compared (3)")
     args = parser.parse_args(argv)
 
-    basic_s, basic_out = interpreter_loop(args.passes)
-    python_s = python_loop(args.passes)
+    # interleaved, the best of each: a busy machine slows some runs, never speeds one up
+    basic_s = python_s = float("inf")
+    for _ in range(max(1, args.repeat)):
+        seconds, basic_out = interpreter_loop(args.passes)
+        basic_s = min(basic_s, seconds)
+        python_s = min(python_s, python_loop(args.passes))
     unit_out = machine_loop(args.passes)
     ratio = basic_s / python_s
     print(f"loop of {args.passes} passes: X={basic_out} (interpreter), X={unit_out} (unit)")
