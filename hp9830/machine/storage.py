@@ -24,15 +24,8 @@ def subscript(value: Decimal) -> int:
 
 def place(array: "NumArray", i: Decimal, j: Decimal | None = None) -> int:
     """The cell of A[i] or A[i,j] in the working size, ERROR 42 outside it."""
-    r = _SMALL.get(i)               # ``subscript``, its common case in place
-    if r is None:
-        r = subscript(i)
-    if j is None:
-        c = 1
-    else:
-        c = _SMALL.get(j)
-        if c is None:
-            c = subscript(j)
+    r = _SMALL.get(i) or subscript(i)   # ``subscript``, its common case in place
+    c = 1 if j is None else _SMALL.get(j) or subscript(j)
     if not (1 <= r <= array.work_rows and 1 <= c <= array.work_cols):
         raise BasicError(42)
     return (r - 1) * array.work_cols + (c - 1)
@@ -89,13 +82,12 @@ class NumArray:
         self.cells[: self.work_rows * self.work_cols] = [v for row in rows for v in row]
 
 
-def element_reader(array: Callable[[], NumArray],
-                   subscripts: list[Callable[[], Decimal]],
-                   arrays: dict[str, NumArray] | None = None, name: str = "") -> Callable[[], Decimal]:
-    """A[I] or A[I,J] as one closure: the array (``array()``, or in place from ``arrays``
-    when it is there), then the subscripts, then the element, read in place with
-    ``NumArray.get``'s errors and order (``place``'s rule written out)."""
-    found = arrays if arrays is not None else {}
+def element_reader(array: Callable[[], NumArray], subscripts: list[Callable[[], Decimal]],
+                   found: dict[str, NumArray], name: str) -> Callable[[], Decimal]:
+    """A[I] or A[I,J] as one closure: the array (in place from ``found``, the machine's
+    arrays, else ``array()``, which makes it or gives the error), then the subscripts,
+    then the element, read with ``NumArray.get``'s errors and order (``place``'s rule
+    written out)."""
     if len(subscripts) == 1:
         i = subscripts[0]
 

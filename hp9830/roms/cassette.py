@@ -26,7 +26,6 @@ from ..machine import program_encoding as pe
 from ..machine.common_area import keep_common
 from ..machine import program_words as pw
 from ..machine.errors import BasicError
-from ..machine.storage import NumArray
 
 
 def drive(machine) -> CassetteDrive:
