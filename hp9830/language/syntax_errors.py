@@ -16,6 +16,7 @@ from lark import Token
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from .keywords import STATEMENT_KEYWORDS, longest_first
+from .operand_scan import depth_at, string_function_error, target_end
 
 KEYWORD = re.compile("(" + "|".join(longest_first(STATEMENT_KEYWORDS)) + ")")
 IMPLIED_TARGET = re.compile(r"[A-Z][0-9]?\$?")
@@ -92,8 +93,18 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
     tab = _tab_error(text, keyword, pos)
     if tab:
         return tab
+    assigned = re.match(r'(LET)?[A-Z]\$(\[[^]]*\])?=', text)
+    if assigned is not None and pos >= assigned.end() and not re.match(r'[A-Z]\$|"', text[assigned.end():]):
+        return 19                   # A$=-"ABC", A$=(B+CX)/2, X$=P#S(A$,"B"): the operand
+        #                             after a string's '=' is no string, whatever follows
     if _STRING_FUNCTION_OPEN.search(text[:pos]):
         return 71                   # firmware probe control/string_rules (str_entry)
+    function = string_function_error(text, pos)
+    if function is not None:
+        return function             # IF POS(A$B$)>0 ... 14, IF POS(A$,B$>0 ... 16
+    written = re.match(r"(WRITE|OUTPUT)\([^(),]*,([0-9]+)\)", text)
+    if written is not None and pos >= written.end() and not 1 <= int(written.group(2)) <= 9999:
+        return 4                    # WRITE (15,0)A$,[: the FORMAT line is read first
     if _STRING_SECOND.search(text[:pos]):
         if keyword == "IF" and text[pos:pos + 1].isalpha():
             return 70               # IF A$=B THEN 100: a numeric variable (probe entry/ee_random3)
@@ -113,8 +124,6 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
         return 8                    # PRINT A1[,2]: the simple variable A1, then no separator
     if re.match(r'(LET)?[A-Z][0-9]?(\[[^]]*\])?="', text) and pos > text.index('"'):
         return 6                    # X="A"-1: a quoted string is no numeric operand
-    if re.match(r'(LET)?[A-Z]\$(\[[^]]*\])?=(?![A-Z]\$|")', text) and pos > text.index("="):
-        return 19                   # A$=-"ABC", A$=(B+CX)/2: a number for a string
     if keyword == "RESTORE" and before == 4:
         return 4                    # RESTORE 0, : the line number is wrong first
     if text[:pos].endswith("FN") and not text[pos:pos + 1].isalpha():
@@ -146,6 +155,9 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
         return 4                    # WRITE (15,)  WRITE (15,X)A  LABEL ()*"AB": no FORMAT line
     if keyword is None:
         target = IMPLIED_TARGET.match(text)
+        whole = target_end(text, 0)
+        if whole is not None and target is not None and target.end() < whole <= pos:
+            target = re.compile(".{%d}" % whole).match(text)    # the subscript is part of it
         if target is not None and pos == target.end() and text[pos:pos + 1] in _OPERATORS:
             # the target is read as an expression first: an error inside it is reported
             # (X/=SIN(Y) ERROR 6, R<3ETURN 11), a whole one that is no variable is 5
@@ -211,6 +223,18 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
             return 6
         if re.match(r"PI|[0-9.]", text[3:]):
             return 31
+    if keyword == "LET" and pos >= (whole := target_end(text, 3) or len(text) + 1) \
+            and text[whole:whole + 1] != "=":
+        # the target, then no '=': a string's is 30 (the String ROM's LET A$B=), a
+        # number's 31 (LET AA=2, LET X), unless what follows is an operator and the
+        # target read as an expression has an error of its own (LET A-=B$ 6)
+        if "$" in text[3:whole]:
+            return 30
+        if text[whole:whole + 1] in _OPERATORS and operand_error is not None:
+            code = operand_error(text[3:].split("=")[0])
+            if code in (6, 11, 12, 13):
+                return code
+        return 31
     if keyword == "LET" and "EQUAL" in expected and pos > 3 and "=" not in text[:pos]:
         return 31
     if re.search(r"FN[A-Z]$", text[:pos]):
@@ -244,8 +268,9 @@ def _string_operand(text: str, pos: int) -> bool:
     start = pos - 1 if text[pos:pos + 1] == "$" else pos
     if not re.match(r"[A-Z]\$", text[start:]) or start == 0:
         return False
-    if text[start - 1] == "=" and text.startswith("IF"):
-        return True                 # IF 1=A$ THEN 20: a string after a number's relation
+    if text[start - 1] == "=" and (text.startswith("IF") or depth_at(text, start) > 0):
+        return True                 # IF 1=A$ THEN 20, A$[2,3=B$: a string after a number's
+        #                             relation (inside a subscript '=' is one)
     return text[start - 1] in "+-*/^(<>#" or re.search(r"(AND|OR|NOT)$", text[:start]) is not None
 
 
