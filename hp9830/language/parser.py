@@ -204,7 +204,17 @@ def _parse_tree(text: str) -> ast.Statement:
             raise err.orig_exc from None
         raise err.orig_exc
     except UnexpectedInput as err:
-        raise BasicError(diagnose(text, err, _parses, _prefix_error, _operand_error)) from None
+        simple = _SIMPLE_BEFORE_BRACKET.search(text)
+        if simple is not None and simple.end() < _error_position(err, text) \
+                and text[:simple.end()].count('"') % 2 == 0:
+            # X=B2(): the simple variable B2 is whole, the bracket after it is no subscript
+            raise BasicError(_after_operand_error(text, simple.end())) from None
+        raise BasicError(diagnose(text, err, _parses, _prefix_error, _operand_error,
+                                  _statement_error)) from None
+
+
+#: a letter and a digit (a simple variable: no array has such a name) before a bracket
+_SIMPLE_BEFORE_BRACKET = re.compile(r"(?<![A-Z])[A-Z][0-9](?=[\[(])")
 
 
 def _after_operand_error(text: str, position: int) -> int:
@@ -217,7 +227,8 @@ def _after_operand_error(text: str, position: int) -> int:
     try:
         lark_parser().parse(unexpected, start="start")
     except UnexpectedInput as err:
-        return diagnose(unexpected, err, _parses, _prefix_error, _operand_error)
+        return diagnose(unexpected, err, _parses, _prefix_error, _operand_error,
+                        _statement_error)
     return 5
 
 
@@ -272,6 +283,15 @@ def _operand_error(text: str) -> int | None:
     """The entry error of text read as one expression (None: it is one)."""
     try:
         parse_operand(text)
+    except BasicError as err:
+        return err.code
+    return None
+
+
+def _statement_error(text: str) -> int | None:
+    """The entry error of text typed as a statement (None: it is taken)."""
+    try:
+        parse_statement(text)
     except BasicError as err:
         return err.code
     return None

@@ -51,8 +51,8 @@ class RomStatements(Transformer):
 
     # -- Extended I/O -------------------------------------------------------------------
     def enter_stmt(self, _, select, fmt, *rest):
-        table = str(rest[0]) if len(rest) > 1 else None
-        targets = rest[-1]
+        table = next((str(r) for r in rest if isinstance(r, Token)), None)
+        targets = next((r for r in rest if isinstance(r, list)), [])     # ENTER (13,20): none
         return ast.IoStatement("ENTER", select, fmt, table, tuple(targets))
 
     def output_stmt(self, _, select, fmt, *rest):

@@ -75,13 +75,16 @@ def statement_keyword(text: str) -> str | None:
 CONSTANT_ERRORS = {11, 12, 13, 19}   # 19: A$=A"BC", A$=1"ABC": a number for a string
 
 
+#: a constant ending the line with an E and no exponent digits (not a line number's 20E)
+_OPEN_EXPONENT = re.compile(r"(?<![A-Z0-9.])(\d+\.?\d*|\.\d+)E[+-]?$")
 _OPERATORS = set("+-*/^<>#\u2191")
 
 
 def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
-             operand_error=None) -> int:
+             operand_error=None, statement_error=None) -> int:
     """The error number; ``parses(prefix)`` tells whether a prefix is a whole statement,
-    ``prefix_error(prefix)`` the prefix's own error (None: it is a whole statement)."""
+    ``prefix_error(prefix)`` the prefix's own error (None: it is a whole statement),
+    ``statement_error(text)`` the error of another statement (None: it is taken)."""
     expected = _expected(err)
     pos = _position(err, text)
     if pos < len(text) and text[pos] not in LEGAL:
@@ -90,6 +93,13 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
     before = prefix_error(text[:pos]) if prefix_error is not None and 0 < pos < len(text) else 0
     if before in CONSTANT_ERRORS:
         return before
+    if pos >= len(text) and _OPEN_EXPONENT.search(text):
+        return 11                   # A[I]=[[I]+1E: the constant at the end has no exponent,
+        #                             found as it is read, before the missing ']'
+    if keyword is None:
+        code = _implied_target_error(text, pos, statement_error)
+        if code:
+            return code
     tab = _tab_error(text, keyword, pos)
     if tab:
         return tab
@@ -102,11 +112,12 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
     function = string_function_error(text, pos)
     if function is not None:
         return function             # IF POS(A$B$)>0 ... 14, IF POS(A$,B$>0 ... 16
-    written = re.match(r"(WRITE|OUTPUT)\([^(),]*,([0-9]+)\)", text)
+    written = re.match(r"(WRITE|OUTPUT|ENTER)\([^(),]*,([0-9]+)\)", text)
     if written is not None and pos >= written.end() and not 1 <= int(written.group(2)) <= 9999:
-        return 4                    # WRITE (15,0)A$,[: the FORMAT line is read first
-    if _STRING_SECOND.search(text[:pos]):
-        if keyword == "IF" and text[pos:pos + 1].isalpha():
+        return 4                    # WRITE (15,0)A$,[  ENTER (13,0)EA,B: the FORMAT line is read first
+    second = _STRING_SECOND.search(text[:pos])
+    if second is not None:
+        if second.group(1) == "IF" and text[pos:pos + 1].isalpha():
             return 70               # IF A$=B THEN 100: a numeric variable (probe entry/ee_random3)
         return 19
     if keyword == "LABEL" and {"INT", "STAR"} <= expected:
@@ -158,23 +169,12 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
         whole = target_end(text, 0)
         if whole is not None and target is not None and target.end() < whole <= pos:
             target = re.compile(".{%d}" % whole).match(text)    # the subscript is part of it
-        if target is not None and pos == target.end() and text[pos:pos + 1] in _OPERATORS:
-            # the target is read as an expression first: an error inside it is reported
-            # (X/=SIN(Y) ERROR 6, R<3ETURN 11), a whole one that is no variable is 5
-            # (A+1=2, E/ND; firmware probe entry/ee_mutations4)
-            target_text = text.split("=")[0]
-            code = operand_error(target_text) if operand_error is not None else None
-            if code == 6 and re.search(r"[0-9.]E(?![+-]?[0-9])", target_text):
-                code = 11           # the constant 3E with no exponent is read first
-            if code == 18 and re.match(r"[A-Z][0-9]?[-+*/^<>#]\$", target_text):
-                code = 6            # A>$B=..., A#$[2,3]=...: no operand after the operator
-                                    # ($ begins none; firmware probe entry/ee_strings1)
-            if code in (6, 11, 12, 13):
-                return code
         if target is None or pos <= target.end():
             return 5
     elif pos < len(keyword):
         return 5
+    if keyword in ("DIM", "COM") and text[pos - 1] == "," and depth_at(text, pos) > 0:
+        return 4                    # DIM B[3,POS4]: a bound is a whole number
     if keyword in ("DIM", "COM") and (pos == len(keyword) or text[pos - 1] == ","):
         return 26                   # DIM, COM 5, COM A,: no variable where one belongs
     if keyword in ("DIM", "COM"):
@@ -211,8 +211,16 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
     if keyword == "DATA":
         return 7 if pos > 4 and text[pos - 1] not in ",A" and (text[pos - 1].isalnum() or text[pos - 1] in '."') else 23
     if keyword in ("READ", "INPUT") and (pos == len(keyword) or "NAME" in expected) \
-            and text[:pos].count("[") == text[:pos].count("]"):
+            and depth_at(text, pos) == 0:
         return 26
+    header = re.match(r"ENTER\([^()]*\)", text)
+    if header is not None and pos == header.end() < len(text) and not text[pos].isalpha():
+        return 26                   # ENTER (13,20)+,B: no variable (an empty list is taken)
+    if header is not None and header.end() < pos < len(text) and text[pos] != "," \
+            and depth_at(text, pos) == 0 and re.search(r"[A-Z0-9$\])]$", text[:pos]):
+        return 16                   # ENTER (13,20)A;B  ENTER (13,20)A B: an item, then no ','
+    if keyword == "ENTER" and "NAME" in expected and text[:pos].count("(") == text[:pos].count(")") > 0:
+        return 26                   # ENTER (13,20)A,  ENTER (13,20)+,B: no variable
     if keyword == "IF" and "INT" in expected:
         return 4
     if keyword == "LET":
@@ -230,10 +238,8 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
         # target read as an expression has an error of its own (LET A-=B$ 6)
         if "$" in text[3:whole]:
             return 30
-        if text[whole:whole + 1] in _OPERATORS and operand_error is not None:
-            code = operand_error(text[3:].split("=")[0])
-            if code in (6, 11, 12, 13):
-                return code
+        if text[whole:whole + 1] in _OPERATORS:
+            return _target_expression_error(text[3:], statement_error) or 31
         return 31
     if keyword == "LET" and "EQUAL" in expected and pos > 3 and "=" not in text[:pos]:
         return 31
@@ -263,6 +269,44 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
     return 6
 
 
+#: the functions a line may begin with: it is then read as an expression, the target
+#: of an assignment (LENZ=1 ERROR 15: LEN wants '('; SIN(X)=1 ERROR 5)
+_FUNCTION_FIRST = re.compile(r"(SIN|COS|TAN|ATN|EXP|LOG|LGT|SQR|ABS|INT|SGN|RND|LEN|POS|VAL|DET|RES|PI)")
+
+
+def _target_expression_error(text: str, statement_error) -> int | None:
+    """The error of an assignment's target read as an expression up to its '=' (A-=B$
+    6, X/=SIN(Y) 6, R<3ETURN 11, I+A$<="M" 18); None for a whole expression (the
+    caller's error: it is no variable)."""
+    if statement_error is None:
+        return None
+    target_text = text.split("=")[0]
+    code = statement_error("X=" + target_text)
+    if code == 18 and re.match(r"[A-Z][0-9]?\$?(\[[^]]*\])?[-+*/^<>#]\$", target_text):
+        return 6                    # A>$B=..., A#$[2,3]=..., A-$FN=: no operand after the
+        #                             operator ($ begins none; firmware probe entry/ee_strings1)
+    return None if code == 7 else code
+
+
+def _implied_target_error(text: str, pos: int, statement_error) -> int | None:
+    """A line with no statement word is an assignment: its target (a variable and its
+    subscript) is read first and must be followed by '=' or by an operator (then the
+    target is read as an expression: its own error, else 5); anything else is ERROR 5
+    (A[2,3]B$, ITABF X#0, A$TAB=B$).  A line beginning with a function is read as an
+    expression the same way.  None: the target is whole and followed by '=', or reading
+    stopped inside its subscript (the subscript's error)."""
+    if _FUNCTION_FIRST.match(text):
+        return _target_expression_error(text, statement_error) or 5
+    if IMPLIED_TARGET.match(text) is None:
+        return 5
+    whole = target_end(text, 0)
+    if whole is None or pos < whole or text[whole:whole + 1] == "=":
+        return None
+    if text[whole:whole + 1] in _OPERATORS and "$" not in text[:whole]:
+        return _target_expression_error(text, statement_error) or 5
+    return 5                        # A$#B$[1,2], A$+=B$: a string target is no operand
+
+
 def _string_operand(text: str, pos: int) -> bool:
     """Whether reading stopped at a string variable that is an operator's operand."""
     start = pos - 1 if text[pos:pos + 1] == "$" else pos
@@ -271,7 +315,12 @@ def _string_operand(text: str, pos: int) -> bool:
     if text[start - 1] == "=" and (text.startswith("IF") or depth_at(text, start) > 0):
         return True                 # IF 1=A$ THEN 20, A$[2,3=B$: a string after a number's
         #                             relation (inside a subscript '=' is one)
-    return text[start - 1] in "+-*/^(<>#" or re.search(r"(AND|OR|NOT)$", text[:start]) is not None
+    return text[start - 1] in "+-*/^(<>#" or re.search(r"(AND|OR|NOT|TO|STEP|GOTO|GOSUB)$", text[:start]) is not None \
+        or _NUMERIC_FUNCTION.search(text[:start]) is not None
+    #                               IF SIN A$<="M": the operand of a numeric function
+
+
+_NUMERIC_FUNCTION = re.compile(r"(SIN|COS|TAN|ATN|EXP|LOG|LGT|SQR|ABS|INT|SGN)$")
 
 
 #: LEN(, POS( and VAL( take a string variable only: LEN("ABC"), LEN(X), VAL("2") are ERROR 71
@@ -336,7 +385,7 @@ _TAB_ITEM_START = re.compile(r'(PRINT|DISP|(WRITE|OUTPUT|LABEL)\([^)]*\))$|.*[,;
 def _tab_error(text: str, keyword: str | None, pos: int) -> int:
     """TAB is a keyword wherever it is typed: in an operand's place it is ERROR 6
     (X=TAB(3), PRINT 1+TAB 3, IF TAB 3 THEN 10), and a string after it ERROR 18."""
-    for m in re.finditer("TAB", text):
+    for m in re.finditer("TAB|SPA|LIN", text):
         i = m.start()
         if i > pos or i < len(keyword or "") or text[:i].count('"') % 2:
             continue                # not inside the keyword (PRINTABS-1 is PRINT ABS-1)
