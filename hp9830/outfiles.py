@@ -1,15 +1,13 @@
 """Output files are written whole or not at all: a temporary name first, then a rename."""
 from __future__ import annotations
 
+import itertools
 import os
-import tempfile
 from pathlib import Path
 
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
+#: temporary names are unique within the process by this count, across processes by
+#: the process id, and ``O_EXCL`` refuses any name already there
+_serial = itertools.count()
 
 
 def write_atomic(path: Path, data: bytes | str) -> None:
@@ -17,11 +15,16 @@ def write_atomic(path: Path, data: bytes | str) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     payload = data.encode("utf-8") if isinstance(data, str) else data
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    while True:
+        tmp = path.parent / f".{path.name}.{os.getpid()}.{next(_serial)}.tmp"
+        try:        # made with the umask's mode, as an ordinary file is
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+            break
+        except FileExistsError:
+            continue
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(payload)
-        os.chmod(tmp, 0o666 & ~_umask())
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

@@ -27,10 +27,10 @@ file is type 1, its words the binary program itself).
 """
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from hp9830.outfiles import write_atomic
 
 CONTROL = 0x100
 FILE_MARK = 0x13C
@@ -138,16 +138,7 @@ class TapeImage:
 
     def write(self, path: Path | str) -> None:
         """Write the image atomically (a temporary file renamed over the old one)."""
-        path = Path(path)
-        fd, tmp = tempfile.mkstemp(dir=path.parent or ".", prefix=f".{path.name}.", suffix=".tmp")
-        try:
-            with os.fdopen(fd, "wb") as fh:
-                fh.write(self.to_bytes())
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+        write_atomic(Path(path), self.to_bytes())
 
     # -- words on the tape ----------------------------------------------------------------------
     def word_at(self, cell: int) -> int:

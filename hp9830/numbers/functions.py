@@ -5,10 +5,16 @@ underflow, LOG(0)) raises :class:`Recoverable` with the firmware's substitute va
 other errors raise :class:`BasicError`.  The values come from the firmware's own
 register algorithms: :mod:`.roots` (SQR), :mod:`.logarithms` (EXP, LOG, LGT, the power)
 and :mod:`.trigonometry` (SIN, COS, TAN, ATN).
+
+Being pure, the functions whose routines take many register steps (EXP, LOG, LGT, the
+trigonometric functions, a whole power) remember their values for the last few thousand
+arguments: programs such as BODE take the logarithm of one frequency, or raise it to the
+same powers, several times over.  An error is not remembered; it is raised each time.
 """
 from __future__ import annotations
 
 from decimal import Decimal
+from functools import lru_cache
 
 from . import logarithms, trigonometry
 from .roots import square_root
@@ -63,6 +69,11 @@ def whole_power(a: Decimal, n: int) -> Decimal:
     return _products(a, n)
 
 
+#: the values remembered by each function (its last arguments)
+REMEMBERED = 4096
+
+
+@lru_cache(maxsize=REMEMBERED)
 def _products(a: Decimal, n: int) -> Decimal:
     """a^n by repeated products, range-checked: an overflow's substitute has the sign of
     the power, wherever in the products it happened ((-70.6545906430)↑241 is
@@ -91,6 +102,7 @@ def ranged(v: Decimal) -> Decimal:
 sqr = square_root
 
 
+@lru_cache(maxsize=REMEMBERED)
 def exp(x: Decimal) -> Decimal:
     if x > 1000:
         raise Recoverable(100, HUGE)
@@ -100,6 +112,7 @@ def exp(x: Decimal) -> Decimal:
     return ranged(mantissa.scaleb(tens))
 
 
+@lru_cache(maxsize=REMEMBERED)
 def log(x: Decimal) -> Decimal:
     if x < 0:
         raise BasicError(51)
@@ -108,6 +121,7 @@ def log(x: Decimal) -> Decimal:
     return logarithms.natural_log(x)
 
 
+@lru_cache(maxsize=REMEMBERED)
 def lgt(x: Decimal) -> Decimal:
     if x < 0:
         raise BasicError(51)
@@ -117,18 +131,22 @@ def lgt(x: Decimal) -> Decimal:
 
 
 # -- trigonometry (angle unit "RAD", "DEG" or "GRAD") -----------------------------------
+@lru_cache(maxsize=REMEMBERED)
 def sin(x: Decimal, unit: str) -> Decimal:
     return trigonometry.sine(x, unit)
 
 
+@lru_cache(maxsize=REMEMBERED)
 def cos(x: Decimal, unit: str) -> Decimal:
     return trigonometry.cosine(x, unit)
 
 
+@lru_cache(maxsize=REMEMBERED)
 def tan(x: Decimal, unit: str) -> Decimal:
     """TAN; at a pole the firmware gives its largest number, with no error (ar_limits)."""
     return trigonometry.tangent(x, unit)
 
 
+@lru_cache(maxsize=REMEMBERED)
 def atn(x: Decimal, unit: str) -> Decimal:
     return trigonometry.arctangent(x, unit)
