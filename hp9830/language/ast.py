@@ -405,16 +405,23 @@ def walk(node):
         if isinstance(item, (tuple, list)):
             stack.extend(reversed(item))
             continue
-        names = _FIELD_NAMES.get(type(item), ())
+        names = field_names(item)
         if names is None:                   # a value, not a node
             continue
-        if not names:
-            if not is_dataclass(item) or isinstance(item, type):
-                _FIELD_NAMES[type(item)] = None
-                continue
-            names = _FIELD_NAMES[type(item)] = tuple(f.name for f in fields(item))
         yield item
         stack.extend(reversed([getattr(item, name) for name in names]))
+
+
+def field_names(item) -> tuple[str, ...] | None:
+    """The field names of an AST node (looked up once for each class); None for a value
+    that is not a node."""
+    try:
+        return _FIELD_NAMES[type(item)]
+    except KeyError:
+        names = (tuple(f.name for f in fields(item))
+                 if is_dataclass(item) and not isinstance(item, type) else None)
+        _FIELD_NAMES[type(item)] = names
+        return names
 
 
 #: each node class's field names, looked up once (``walk``); None for the other types

@@ -8,7 +8,6 @@ that line, found when RUN prepares the program, before anything runs (firmware p
 """
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Iterable, Iterator
 
 from ..language import ast
@@ -32,9 +31,9 @@ def subscripted(node) -> Iterator[tuple[str, int]]:
     elif isinstance(node, (tuple, list)):
         for item in node:
             yield from subscripted(item)
-    elif dataclasses.is_dataclass(node) and not isinstance(node, (type, ast.Format, ast.Rem, ast.Str)):
-        for field in dataclasses.fields(node):
-            value = getattr(node, field.name)
+    elif not isinstance(node, (ast.Format, ast.Rem, ast.Str)):
+        for name in ast.field_names(node) or ():
+            value = getattr(node, name)
             if not isinstance(value, (str, int, float)):
                 yield from subscripted(value)
 

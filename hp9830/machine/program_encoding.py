@@ -21,12 +21,33 @@ from .program_words import (
 _KEYWORDS_INSIDE = ("THEN", "STEP", "TO", "OF", "AND", "OR", "NOT", "DATA", "KEY", "BIN",
                     "ZER", "CON", "IDN", "TRN", "INV")
 _FUNCTION_WORDS = tuple(sorted(FUNCTIONS, key=len, reverse=True))
-#: the first of each tuple that starts a text (alternatives are tried in order)
-_KEYWORD_INSIDE = re.compile("|".join(map(re.escape, _KEYWORDS_INSIDE)))
-_FUNCTION_WORD = re.compile("|".join(map(re.escape, _FUNCTION_WORDS)))
+
+
+def _by_initial(words: tuple[str, ...]) -> dict[str, tuple[str, ...]]:
+    """The words by their first letter, each letter's in the order given."""
+    table: dict[str, list[str]] = {}
+    for w in words:
+        table.setdefault(w[0], []).append(w)
+    return {k: tuple(v) for k, v in table.items()}
+
+
+def _first_at(words: tuple[str, ...] | None, text: str, i: int) -> str | None:
+    """The first of ``words`` that starts at ``text[i]`` (they are tried in order)."""
+    for w in words or ():
+        if text.startswith(w, i):
+            return w
+    return None
+
+
+#: the keywords and function words by their first letter (tried in the tuples' order)
+_KEYWORD_INSIDE = _by_initial(_KEYWORDS_INSIDE)
+_FUNCTION_WORD = _by_initial(_FUNCTION_WORDS)
 _STATEMENT_WORDS = tuple(sorted({k for k in STATEMENTS.values() if k}, key=len, reverse=True))
+_STATEMENT_WORDS_BY_INITIAL = _by_initial(_STATEMENT_WORDS)
 _TOKEN = re.compile(r'\s*(?:(?P<str>"[^"]*")|(?P<num>(?:\d+\.?\d*|\.\d+)(?:E[+-]?\d+)?)'
                     r'|(?P<op>>=|<=|<>|[-+*/^=<>#(),;\[\]↑])|(?P<word>[A-Z][A-Z0-9$]*))')
+#: operators stored under another spelling
+_OPERATOR_SPELLING = {"<>": "#", "↑": "^"}
 _LINE_NUMBER_FIRST = {"GOTO", "GOSUB", "RESTORE"}
 _INTEGER_FIRST = {"FIXED", "FLOAT"}
 _CASSETTE_WORDS = {k for (rom, _), k in STATEMENTS.items() if rom == CASSETTE}
@@ -56,26 +77,28 @@ def _lex(text: str) -> list[tuple[str, str]]:
         m = _TOKEN.match(text, i)
         if not m:
             raise ProgramWordsError(f"cannot store {text[i:]!r}")
-        if m.group("str") is not None:
-            out.append(("str", m.group("str")[1:-1]))
+        kind = m.lastgroup
+        if kind == "str":
+            out.append(("str", m.group(kind)[1:-1]))
             i = m.end()
-        elif m.group("num") is not None:
-            out.append(("num", m.group("num")))
+        elif kind == "num":
+            out.append(("num", m.group(kind)))
             i = m.end()
-        elif m.group("op") is not None:
-            op = m.group("op")
-            out.append(("op", {"<>": "#", "↑": "^"}.get(op, op)))
+        elif kind == "op":
+            op = m.group(kind)
+            out.append(("op", _OPERATOR_SPELLING.get(op, op)))
             i = m.end()
         else:
             # a keyword where one starts, else a function word, FNx, or a variable
-            kw = _KEYWORD_INSIDE.match(text, i)
-            fn = None if kw else _FUNCTION_WORD.match(text, i)
+            initial = text[i]
+            kw = _first_at(_KEYWORD_INSIDE.get(initial), text, i)
+            fn = None if kw else _first_at(_FUNCTION_WORD.get(initial), text, i)
             if kw:
-                out.append(("kw", kw.group()))
-                i = kw.end()
+                out.append(("kw", kw))
+                i += len(kw)
             elif fn:
-                out.append(("func", fn.group()))
-                i = fn.end()
+                out.append(("func", fn))
+                i += len(fn)
             elif text.startswith("FN", i) and len(text) > i + 2 and text[i + 2].isalpha():
                 out.append(("fn", text[i + 2]))
                 i += 3
@@ -347,7 +370,7 @@ def _split_format(spec: str) -> list[str]:
 
 def statement_keyword(text: str) -> tuple[str, str]:
     """Listed statement -> (keyword, the rest); '' for an assignment without LET."""
-    for k in _STATEMENT_WORDS:
+    for k in _STATEMENT_WORDS_BY_INITIAL.get(text[:1], ()):
         if text.startswith(k):
             return k, text[len(k):]
     return "", text
@@ -423,13 +446,17 @@ def _encode_line(number: int, statement: str, typed: str = "") -> list[int]:
     else:
         tokens = _lex(rest)
         rom = statement_rom(keyword, tokens)
-        typed_numbers = _typed_numbers(typed[len(keyword.replace(" ", "")):]) if typed else []
-        listed_numbers = [k for k, (kind, _) in enumerate(tokens) if kind == "num"]
-        if len(typed_numbers) == len(listed_numbers):
-            for k, literal in zip(listed_numbers, typed_numbers):
-                tokens[k] = ("num", literal)
+        if typed and typed.replace(" ", "") != statement.replace(" ", ""):
+            # the constants' digits as typed (LIST shows them in the machine's form)
+            typed_numbers = _typed_numbers(typed[len(keyword.replace(" ", "")):])
+            listed_numbers = [k for k, (kind, _) in enumerate(tokens) if kind == "num"]
+            if len(typed_numbers) == len(listed_numbers):
+                for k, literal in zip(listed_numbers, typed_numbers):
+                    tokens[k] = ("num", literal)
         body = _Encoder(keyword, rom, tokens).encode()
-    code = STATEMENT_CODES.get((keyword, statement_rom(keyword, _lex(rest)) if keyword not in ("REM", "FORMAT") else MAINFRAME))
+    if keyword in ("REM", "FORMAT"):
+        rom = MAINFRAME
+    code = STATEMENT_CODES.get((keyword, rom))
     if code is None:
         raise ProgramWordsError(f"line {number}: {keyword or 'assignment'} cannot be stored")
     length = 2 + len(body)
