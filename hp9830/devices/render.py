@@ -20,16 +20,21 @@ Segment = tuple[float, float, float, float]
 
 
 def segments(moves: Iterable[Sequence[int]]) -> tuple[list[Segment], list[tuple[float, float]]]:
-    """Pen-down segments (clipped to the paper) and dots (pen lowered, no move)."""
+    """Pen-down segments (clipped to the paper) and dots (pen lowered, no move).
+
+    A segment on the paper keeps the moves' whole plotter units; a clipped one is in
+    floats."""
     segs: list[Segment] = []
     dots: list[tuple[float, float]] = []
-    x = y = 0.0
+    x = y = 0
     down = False
     drew = False
     for m in moves:
         if not isinstance(m, (list, tuple)) or len(m) < 3:
             continue
-        nx, ny, pen = float(m[0]), float(m[1]), bool(m[2])
+        nx, ny, pen = m[0], m[1], bool(m[2])
+        if type(nx) is not int or type(ny) is not int:  # whole plotter units stay ints
+            nx, ny = float(nx), float(ny)
         if pen and down and (nx != x or ny != y):
             if 0 <= x <= FULL and 0 <= y <= FULL and 0 <= nx <= FULL and 0 <= ny <= FULL:
                 segs.append((x, y, nx, ny))         # on the paper: nothing to clip
@@ -135,7 +140,10 @@ def svg_text(moves: Iterable[Sequence[int]],
     segs, dots = drawn if drawn is not None else segments(moves)
     parts = []
     for x0, y0, x1, y1 in segs:
-        parts.append(f"M{x0:.0f} {FULL - y0:.0f}L{x1:.0f} {FULL - y1:.0f}")
+        if type(x0) is int and type(y0) is int and type(x1) is int and type(y1) is int:
+            parts.append(f"M{x0} {FULL - y0}L{x1} {FULL - y1}")
+        else:
+            parts.append(f"M{x0:.0f} {FULL - y0:.0f}L{x1:.0f} {FULL - y1:.0f}")
     path = "".join(parts)
     circles = "".join(f'<circle cx="{x:.0f}" cy="{FULL - y:.0f}" r="10"/>' for x, y in dots)
     return (

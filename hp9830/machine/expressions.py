@@ -96,8 +96,8 @@ class ExpressionCompiler:
 
     def _element(self, node: ast.Element) -> Num:
         array = self.m.array_getter(node.name, len(node.subscripts))
-        return element_reader(array, [self.number(s) for s in node.subscripts],
-                              self.m.arrays, node.name)
+        return element_reader(array, [self.operand(s) for s in node.subscripts],
+                              self.m.scalars, self.m.arrays, node.name)
 
     def _unary(self, node: ast.Unary) -> Num:
         operand = self.number(node.operand)

@@ -7,10 +7,14 @@ variable ``A`` and an array ``A[ ]`` are different things.
 from __future__ import annotations
 
 from decimal import ROUND_HALF_UP, Decimal
-from typing import Callable
+from typing import Callable, Union
 
 from .errors import BasicError
 
+
+#: a subscript as the expression compiler gives it: ("var", name), ("const", value) or
+#: ("expr", closure)
+Operand = tuple[str, Union[str, Decimal, Callable[[], Decimal]]]
 
 #: the whole numbers a subscript usually is, found by value (Decimal("3.0") is 3 too)
 _SMALL = {Decimal(i): i for i in range(256)}
@@ -82,14 +86,21 @@ class NumArray:
         self.cells[: self.work_rows * self.work_cols] = [v for row in rows for v in row]
 
 
-def element_reader(array: Callable[[], NumArray], subscripts: list[Callable[[], Decimal]],
-                   found: dict[str, NumArray], name: str) -> Callable[[], Decimal]:
+def element_reader(array: Callable[[], NumArray], subscripts: list[Operand],
+                   scalars: dict[str, Decimal], found: dict[str, NumArray],
+                   name: str) -> Callable[[], Decimal]:
     """A[I] or A[I,J] as one closure: the array (in place from ``found``, the machine's
     arrays, else ``array()``, which makes it or gives the error), then the subscripts,
     then the element, read with ``NumArray.get``'s errors and order (``place``'s rule
-    written out)."""
+    written out).  A constant subscript is converted once, a simple variable's read in
+    place (ERROR 40 when it holds nothing)."""
     if len(subscripts) == 1:
-        i = subscripts[0]
+        kind, what = subscripts[0]
+        if kind == "var":
+            return _element_of_variable(array, scalars, found, name, what)
+        if kind == "const":
+            return _element_of_constant(array, found, name, what)
+        i = _subscript_value(subscripts[0], scalars)
 
         def element() -> Decimal:
             a = found.get(name)
@@ -105,7 +116,10 @@ def element_reader(array: Callable[[], NumArray], subscripts: list[Callable[[], 
                 raise BasicError(40)
             return value
         return element
-    i, j = subscripts
+    (ikind, iwhat), (jkind, jwhat) = subscripts
+    if ikind == "const" and jkind == "var":
+        return _element_of_row_and_variable(array, scalars, found, name, _SMALL.get(iwhat) or subscript(iwhat), jwhat)
+    i, j = (_subscript_value(s, scalars) for s in subscripts)
 
     def element2() -> Decimal:
         a = found.get(name)
@@ -122,6 +136,86 @@ def element_reader(array: Callable[[], NumArray], subscripts: list[Callable[[], 
             raise BasicError(40)
         return value
     return element2
+
+
+def _element_of_variable(array: Callable[[], NumArray], scalars: dict[str, Decimal],
+                         found: dict[str, NumArray], name: str, var: str) -> Callable[[], Decimal]:
+    """A[I] for a simple variable I."""
+    def element_of_variable() -> Decimal:
+        a = found.get(name)
+        if a is None:
+            a = array()
+        try:
+            r = scalars[var]
+        except KeyError:
+            raise BasicError(40) from None
+        k = _SMALL.get(r) or subscript(r)
+        if not 1 <= k <= a.work_rows or a.work_cols != 1:
+            value = a.cells[place(a, r)]
+        else:
+            value = a.cells[k - 1]
+        if value is None:
+            raise BasicError(40)
+        return value
+    return element_of_variable
+
+
+def _element_of_constant(array: Callable[[], NumArray], found: dict[str, NumArray], name: str,
+                         r: Decimal) -> Callable[[], Decimal]:
+    """A[k] for a constant k."""
+    k = _SMALL.get(r) or subscript(r)
+
+    def element_of_constant() -> Decimal:
+        a = found.get(name)
+        if a is None:
+            a = array()
+        if not 1 <= k <= a.work_rows or a.work_cols != 1:
+            value = a.cells[place(a, r)]
+        else:
+            value = a.cells[k - 1]
+        if value is None:
+            raise BasicError(40)
+        return value
+    return element_of_constant
+
+
+def _element_of_row_and_variable(array: Callable[[], NumArray], scalars: dict[str, Decimal],
+                                 found: dict[str, NumArray], name: str, k: int,
+                                 var: str) -> Callable[[], Decimal]:
+    """A[k,J] for a constant k and a simple variable J."""
+    def element_of_row_and_variable() -> Decimal:
+        a = found.get(name)
+        if a is None:
+            a = array()
+        try:
+            c = scalars[var]
+        except KeyError:
+            raise BasicError(40) from None
+        n = _SMALL.get(c) or subscript(c)
+        cols = a.work_cols
+        if not (1 <= k <= a.work_rows and 1 <= n <= cols):
+            raise BasicError(42)
+        value = a.cells[(k - 1) * cols + (n - 1)]
+        if value is None:
+            raise BasicError(40)
+        return value
+    return element_of_row_and_variable
+
+
+def _subscript_value(operand: Operand, scalars: dict[str, Decimal]) -> Callable[[], Decimal]:
+    """A subscript operand as a closure of its own."""
+    kind, what = operand
+    if kind == "const":
+        return lambda: what
+    if kind == "expr":
+        return what
+
+    def read() -> Decimal:
+        try:
+            return scalars[what]
+        except KeyError:
+            raise BasicError(40) from None
+    return read
 
 
 def element_writer(array: Callable[[], NumArray],

@@ -41,9 +41,12 @@ def plotter_call(machine, keyword: str, args: list[Decimal]) -> None:
     if keyword == "LETTER":
         letter_mode(machine, p)
         return
-    method = {"SCALE": p.scale, "XAXIS": p.xaxis, "YAXIS": p.yaxis, "PLOT": p.plot,
-              "IPLOT": p.iplot, "CPLOT": p.cplot, "OFFSET": p.offset, "PEN": p.pen}[keyword]
-    method(*args)
+    getattr(p, _PLOTTER_METHODS[keyword])(*args)
+
+
+#: the plotter's method for each statement
+_PLOTTER_METHODS = {"SCALE": "scale", "XAXIS": "xaxis", "YAXIS": "yaxis", "PLOT": "plot",
+                    "IPLOT": "iplot", "CPLOT": "cplot", "OFFSET": "offset", "PEN": "pen"}
 
 
 def label(machine, params: list[Decimal], spec, items) -> None:
