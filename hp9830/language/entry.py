@@ -23,21 +23,20 @@ class TypedLine:
 
 def squeeze(text: str) -> str:
     """Drop blanks and fold letters to upper case outside quotes (REM text is kept)."""
-    out: list[str] = []
-    quoted = False
-    for i, ch in enumerate(text):
-        if ch == '"':
-            quoted = not quoted
-            out.append(ch)
-        elif quoted:
-            out.append(ch)
-        elif ch in " \t":
+    kept = 0
+    for i, ch in enumerate(text):         # a REM: its first three characters kept
+        if ch in " \t":
             continue
-        else:
-            out.append(ch.upper())
-            if "".join(out).endswith("REM") and len(out) == 3:
-                return "REM" + text[i + 1:]     # the text as typed, its blanks too
-    return "".join(out)
+        if ch == '"' or ch.upper() != "REM"[kept]:
+            break
+        kept += 1
+        if kept == 3:
+            return "REM" + text[i + 1:]     # the text as typed, its blanks too
+    parts = text.split('"')
+    # the even parts are outside quotes (an unclosed quote runs to the end)
+    for k in range(0, len(parts), 2):
+        parts[k] = parts[k].replace(" ", "").replace("\t", "").upper()
+    return '"'.join(parts)
 
 
 def split_line(typed: str) -> TypedLine:
