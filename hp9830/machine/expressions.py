@@ -17,6 +17,7 @@ from ..numbers import ONE, PI, PLAIN_FUNCTIONS, ZERO
 from ..numbers import arithmetic
 from ..numbers.arithmetic import compare
 from ..numbers.errors import Recoverable
+from ..numbers import functions
 from ..numbers.functions import whole_power
 from ..numbers.logarithms import POWER_BY_PRODUCTS
 
@@ -138,6 +139,11 @@ class ExpressionCompiler:
     def relation(self, node: ast.Binary) -> Callable[[], bool]:
         """A relation (=, #, <, >, <=, >=) as a test: the sign of the firmware's difference."""
         test = RELATION_TESTS[node.op]
+        right_operand = self.operand(node.right)
+        if right_operand[0] == "const" and not right_operand[1]:
+            # against zero the firmware's difference is the left operand itself
+            left = operations.reader(self.m.scalars, self.operand(node.left))
+            return lambda: test(left(), ZERO)
         left, right = self.number(node.left), self.number(node.right)
         return lambda: test(compare(left(), right()), 0)
 
@@ -148,12 +154,19 @@ class ExpressionCompiler:
         if plain is not None and node.func not in ROM_FUNCTIONS:
             # no angle mode, no state: called directly
             return operations.function(plain, self.operand(node.arg), m.scalars, a.recover)
-        arg = self.number(node.arg)
         if node.func in ROM_FUNCTIONS:
             rom = ROM_FUNCTIONS[node.func]
+            arg = self.number(node.arg)
             return lambda: rom(m, arg())
-        f = {"SIN": a.sin, "COS": a.cos, "TAN": a.tan, "ATN": a.atn, "RND": a.rnd}[node.func]
-        return lambda: f(arg())
+        if node.func in ANGLE_FUNCTIONS:
+            # in the angle mode of the moment (RAD, DEG or GRAD)
+            g = ANGLE_FUNCTIONS[node.func]
+            return operations.function(lambda x: g(x, a.angle), self.operand(node.arg),
+                                       m.scalars, a.recover)
+        if node.func != "RND":
+            raise BasicError(6)
+        rnd, arg = a.rnd, self.number(node.arg)
+        return lambda: rnd(arg())
 
     def _call2(self, node: ast.Call2) -> Num:
         left, right = self.number(node.left), self.number(node.right)
@@ -199,6 +212,10 @@ class ExpressionCompiler:
         value = self.number(node)
         return lambda: value() != 0
 
+
+#: the functions of the angle mode, as pure functions of the argument and the mode
+ANGLE_FUNCTIONS = {"SIN": functions.sin, "COS": functions.cos, "TAN": functions.tan,
+                   "ATN": functions.atn}
 
 #: the operators, computed by the arithmetic unit's own functions (a difference is the
 #: sum with the subtrahend's sign changed)
