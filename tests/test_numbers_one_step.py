@@ -85,3 +85,31 @@ def test_the_quick_comparisons_agree_with_the_difference(a, b, shift, opposite) 
     for y in (b, near, -a, a, one_unit, -one_unit, Decimal(0)):
         assert compare(a, y) == compare_by_difference(a, y)
         assert compare(y, a) == compare_by_difference(y, a)
+
+
+# -- LOG's pseudo-division: the last five j counted in one division each -------------------
+def ln_mantissa_step_by_step(m: int) -> int:
+    """The register routine as the module doc states it: every step of every j taken."""
+    from hp9830.numbers.logarithms import _LN_ALIGNED
+    y, total = m, 0
+    for j in range(12):
+        count = 0
+        while count < 9 and y + y // 10 ** j < 10 ** 12:
+            y += y // 10 ** j
+            count += 1
+        total += count * _LN_ALIGNED[j]
+    return total
+
+
+@settings(max_examples=3000, deadline=None)
+@given(st.integers(10 ** 11, 10 ** 12 - 1) | st.sampled_from(
+    [10 ** 11, 10 ** 12 - 1, 5 * 10 ** 11, 5 * 10 ** 11 - 1, 10 ** 12 - 10 ** 7, 25 * 10 ** 10]))
+def test_ln_mantissa_is_the_step_by_step_routine(m):
+    from hp9830.numbers.logarithms import ln_mantissa
+    assert ln_mantissa.__wrapped__(m) == ln_mantissa_step_by_step(m)
+
+
+def test_ln_mantissa_next_to_one_and_to_a_tenth():
+    from hp9830.numbers.logarithms import ln_mantissa
+    for m in [*range(10 ** 12 - 2000, 10 ** 12), *range(10 ** 11, 10 ** 11 + 2000)]:
+        assert ln_mantissa.__wrapped__(m) == ln_mantissa_step_by_step(m)

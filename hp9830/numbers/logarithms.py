@@ -41,25 +41,43 @@ _ONE = Decimal(1)
 POWER_BY_PRODUCTS = 32767
 
 
+#: the pseudo-division's steps: the shift 10^j and the table value of each j
+_STAGES = tuple((10 ** j, _LN_ALIGNED[j]) for j in range(12))
+#: from j = 7 on, a register at least this close to 1 grows by the same amount at every
+#: step of a j, 10^(12-j) - 1 (its shifted copy y // 10^j cannot change below 1)
+_NEAR_ONE = FULL - 10 ** 7
+_LAST_STEPS = tuple((10 ** (12 - j) - 1, _LN_ALIGNED[j]) for j in range(7, 12))
+
+
 @lru_cache(maxsize=4096)
 def ln_mantissa(m: int) -> int:
     """-ln(m / 10^12) in units of 1E-11, for a mantissa 10^11 <= m < 10^12.
 
     A pure function of the mantissa, remembered for the last few thousand: a program
     takes the logarithm of the same values again and again (BODE's four diagrams share
-    their frequencies), and the pseudo-division takes some fifty steps."""
+    their frequencies), and the pseudo-division takes some fifty steps.  The last five
+    j, where each step adds the same amount, are counted in one division each."""
     y = m
     total = 0
-    for j in range(12):
-        d = 10 ** j
+    for j, (d, t) in enumerate(_STAGES):
+        if j == 7 and y >= _NEAR_ONE:   # (a count held at nine could leave it lower)
+            break
         count = 0
-        while count < 9:
+        while count < 9:            # y times 1 + 10^-j (truncated) while it stays below 1
             z = y + y // d
             if z >= FULL:
                 break
             y = z
             count += 1
-        total += count * _LN_ALIGNED[j]
+        total += count * t
+    else:
+        return total
+    for step, t in _LAST_STEPS:
+        count = (FULL - 1 - y) // step
+        if count > 9:
+            count = 9
+        y += count * step
+        total += count * t
     return total
 
 

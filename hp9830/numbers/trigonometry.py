@@ -205,11 +205,18 @@ def _vectoring(t: Decimal) -> Decimal:
         else:
             y *= 10
     total = 0
-    for i, c in enumerate(counts):
-        j = j0 + i
+    for c, angle in zip(counts, _vectoring_angles(j0)):
         if c:
-            total += c * (_round_shift(ATAN_TABLE[j], j - j0) if j <= 5 else 10 ** (11 + j0 - j))
+            total += c * angle
     return value(False, total, -j0)
+
+
+@lru_cache(maxsize=128)
+def _vectoring_angles(j0: int) -> tuple[int, ...]:
+    """The angles the twelve steps of a vectoring from j0 on add up, in units of the first
+    step's last digit: the table's atan(10^-j) shifted (rounded) for j <= 5, 10^-j after."""
+    return tuple(_round_shift(ATAN_TABLE[j], j - j0) if j <= 5 else 10 ** (11 + j0 - j)
+                 for j in range(j0, j0 + 12))
 
 
 def arctangent(x: Decimal, unit: str) -> Decimal:
