@@ -366,8 +366,10 @@ def scalar_count(machine) -> int:
     """The simple variables that hold room: those with a value, and those an assignment
     made room for before its value failed (``memory/mem_fatal``: ``X=SQR(-1)`` leaves X's
     six words taken after the ERROR 52)."""
-    unset = getattr(machine, "unset_scalars", ())
-    return len(machine.scalars) + sum(1 for name in unset if name not in machine.scalars)
+    unset = getattr(machine, "unset_scalars", None)
+    if not unset:
+        return len(machine.scalars)
+    return len(machine.scalars) + len(set(unset).difference(machine.scalars))
 
 
 def function_key_words(machine) -> int:
