@@ -39,8 +39,6 @@ def figure_png(fig, dpi: float, colours: int = 256) -> bytes:
     The bytes depend on the pixels alone: no software version, date or path is written,
     unlike ``savefig``'s default metadata.
     """
-    import io
-
     from PIL import Image
 
     fig.set_dpi(dpi)
@@ -48,6 +46,18 @@ def figure_png(fig, dpi: float, colours: int = 256) -> bytes:
     rgb = Image.frombuffer("RGBA", fig.canvas.get_width_height(),
                            fig.canvas.buffer_rgba(), "raw", "RGBA", 0, 1).convert("RGB")
     img = rgb.quantize(colours, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE)
+    return png_file(img, compress_level=6)
+
+
+def png_file(img, **options) -> bytes:
+    """A pillow image as the bytes of a PNG file.
+
+    The format comes from a file name, with which pillow loads its PNG plugin alone
+    (given as ``format``, it loads the BMP, GIF, JPEG and PPM plugins too, each time a
+    program starts)."""
+    import io
+
     buf = io.BytesIO()
-    img.save(buf, format="PNG", compress_level=6)
+    buf.name = "picture.png"
+    img.save(buf, **options)
     return buf.getvalue()

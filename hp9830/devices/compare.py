@@ -26,7 +26,7 @@ from PIL import Image
 from scipy import ndimage, optimize
 
 from hp9830.devices import render
-from hp9830.outfiles import write_atomic
+from hp9830.outfiles import png_file, write_atomic
 
 FULL = render.FULL
 
@@ -163,13 +163,6 @@ def side_by_side(warped: np.ndarray, moves: list) -> Image.Image:
     return both
 
 
-def _png(img: Image.Image) -> bytes:
-    import io
-    buf = io.BytesIO()
-    img.save(buf, format="PNG")
-    return buf.getvalue()
-
-
 def _parse_corners(text: str) -> tuple[float, float, float, float]:
     parts = [float(v) for v in text.split(",")]
     if len(parts) != 4 or parts[0] == parts[2] or parts[1] == parts[3]:
@@ -220,8 +213,8 @@ def main(argv: list[str]) -> int:
     out = args.out or args.run_dir
     warped = warp_scan(gray, reg)
     try:
-        write_atomic(out / "compare-overlay.png", _png(overlay_image(warped, moves)))
-        write_atomic(out / "compare-side.png", _png(side_by_side(warped, moves)))
+        write_atomic(out / "compare-overlay.png", png_file(overlay_image(warped, moves)))
+        write_atomic(out / "compare-side.png", png_file(side_by_side(warped, moves)))
     except OSError as exc:
         print(f"hp9830 compare: cannot write to {out}: {exc.strerror or exc}", file=sys.stderr)
         return 2

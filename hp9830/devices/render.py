@@ -6,11 +6,12 @@ the paper edge, where the pen carriage stops.
 """
 from __future__ import annotations
 
-import io
 import zlib
 from typing import Iterable, Sequence
 
 from PIL import Image, ImageDraw
+
+from hp9830.outfiles import png_file
 
 FULL = 9999
 WIDTH_PX, HEIGHT_PX = 1500, 1000
@@ -129,9 +130,7 @@ def png_bytes(moves: Iterable[Sequence[int]],
     img = Image.new("P", (WIDTH_PX, HEIGHT_PX), 0)
     img.putpalette([255, 255, 255, *INK])
     _draw(ImageDraw.Draw(img), moves, WIDTH_PX, HEIGHT_PX, 1, 2, drawn)
-    buf = io.BytesIO()
-    img.save(buf, format="PNG", compress_level=6, compress_type=zlib.Z_RLE)
-    return buf.getvalue()
+    return png_file(img, compress_level=6, compress_type=zlib.Z_RLE)
 
 
 def svg_text(moves: Iterable[Sequence[int]],
