@@ -7,14 +7,11 @@ variable ``A`` and an array ``A[ ]`` are different things.
 from __future__ import annotations
 
 from decimal import ROUND_HALF_UP, Decimal
-from typing import Callable, Union
+from typing import Callable
 
 from .errors import BasicError
+from .operations import Operand, reader
 
-
-#: a subscript as the expression compiler gives it: ("var", name), ("const", value) or
-#: ("expr", closure)
-Operand = tuple[str, Union[str, Decimal, Callable[[], Decimal]]]
 
 #: the whole numbers a subscript usually is, found by value (Decimal("3.0") is 3 too)
 _SMALL = {Decimal(i): i for i in range(256)}
@@ -100,7 +97,7 @@ def element_reader(array: Callable[[], NumArray], subscripts: list[Operand],
             return _element_of_variable(array, scalars, found, name, what)
         if kind == "const":
             return _element_of_constant(array, found, name, what)
-        i = _subscript_value(subscripts[0], scalars)
+        i = reader(scalars, subscripts[0])
 
         def element() -> Decimal:
             a = found.get(name)
@@ -119,7 +116,7 @@ def element_reader(array: Callable[[], NumArray], subscripts: list[Operand],
     (ikind, iwhat), (jkind, jwhat) = subscripts
     if ikind == "const" and jkind == "var":
         return _element_of_row_and_variable(array, scalars, found, name, _SMALL.get(iwhat) or subscript(iwhat), jwhat)
-    i, j = (_subscript_value(s, scalars) for s in subscripts)
+    i, j = (reader(scalars, s) for s in subscripts)
 
     def element2() -> Decimal:
         a = found.get(name)
@@ -200,22 +197,6 @@ def _element_of_row_and_variable(array: Callable[[], NumArray], scalars: dict[st
             raise BasicError(40)
         return value
     return element_of_row_and_variable
-
-
-def _subscript_value(operand: Operand, scalars: dict[str, Decimal]) -> Callable[[], Decimal]:
-    """A subscript operand as a closure of its own."""
-    kind, what = operand
-    if kind == "const":
-        return lambda: what
-    if kind == "expr":
-        return what
-
-    def read() -> Decimal:
-        try:
-            return scalars[what]
-        except KeyError:
-            raise BasicError(40) from None
-    return read
 
 
 def element_writer(array: Callable[[], NumArray],
