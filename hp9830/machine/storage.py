@@ -89,12 +89,10 @@ def element_reader(array: Callable[[], NumArray], subscripts: list[Operand],
     """A[I] or A[I,J] as one closure: the array (in place from ``found``, the machine's
     arrays, else ``array()``, which makes it or gives the error), then the subscripts,
     then the element, read with ``NumArray.get``'s errors and order (``place``'s rule
-    written out).  A constant subscript is converted once, a simple variable's read in
-    place (ERROR 40 when it holds nothing)."""
+    written out).  A constant subscript is converted once: A[k] and A[k,J] have closures
+    of their own (BODE's polynomials read their coefficients so)."""
     if len(subscripts) == 1:
         kind, what = subscripts[0]
-        if kind == "var":
-            return _element_of_variable(array, scalars, found, name, what)
         if kind == "const":
             return _element_of_constant(array, found, name, what)
         i = reader(scalars, subscripts[0])
@@ -133,28 +131,6 @@ def element_reader(array: Callable[[], NumArray], subscripts: list[Operand],
             raise BasicError(40)
         return value
     return element2
-
-
-def _element_of_variable(array: Callable[[], NumArray], scalars: dict[str, Decimal],
-                         found: dict[str, NumArray], name: str, var: str) -> Callable[[], Decimal]:
-    """A[I] for a simple variable I."""
-    def element_of_variable() -> Decimal:
-        a = found.get(name)
-        if a is None:
-            a = array()
-        try:
-            r = scalars[var]
-        except KeyError:
-            raise BasicError(40) from None
-        k = _SMALL.get(r) or subscript(r)
-        if not 1 <= k <= a.work_rows or a.work_cols != 1:
-            value = a.cells[place(a, r)]
-        else:
-            value = a.cells[k - 1]
-        if value is None:
-            raise BasicError(40)
-        return value
-    return element_of_variable
 
 
 def _element_of_constant(array: Callable[[], NumArray], found: dict[str, NumArray], name: str,
