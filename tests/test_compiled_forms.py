@@ -1,7 +1,9 @@
 """The compiled short ways of common forms give what the general rules give.
 
 IF's AND, OR and NOT are Python truth values (both operands evaluated, the left first);
-an array element is read with its array found in place and the cell rule written out;
+a relation against zero tests the left operand's sign; an array element is read with its
+array found in place and the cell rule written out (A[k] and A[k,J] with the constant k
+converted once); SIN, COS, TAN and ATN are called in the angle mode of the moment;
 ``X=X op ...`` stores in one closure; a product by a constant knows its factor's
 exponent; a product with a zero factor is the machine's zero.  Each case is checked
 against the same value computed through the general form (an expression the short way
@@ -57,10 +59,12 @@ def test_array_elements_read_as_the_cell_rule_says(read: str, expected: str) -> 
 
 
 @pytest.mark.parametrize("read, error", [
-    ("A[4,1]", 42), ("A[1,0]", 42), ("B[6]", 42), ("B[0]", 42), ("C[2]", 40), ("D[1,2]", 40)])
+    ("A[4,1]", 42), ("A[1,0]", 42), ("B[6]", 42), ("B[0]", 42), ("C[2]", 40), ("D[1,2]", 40),
+    ("A[4,J]", 42), ("A[0,J]", 42), ("A[1,Q]", 40), ("D[1,J]", 40), ("C[Q]", 40), ("E[1,J]", 40),
+    ("E[1]", 40), ("B[-1]", 42), ("A[3.5,J]", 42), ("B[5.5]", 42)])
 def test_array_element_errors(read: str, error: int) -> None:
     source = ("10 DIM A[3,3],B[5],C[4],D[2,2]\n20 MAT A=ZER\n30 MAT B=ZER\n"
-              f"40 C[1]=1\n50 D[1,1]=1\n60 PRINT {read}\n70 END\n")
+              f"40 C[1]=1\n50 D[1,1]=1\n55 J=2\n60 PRINT {read}\n70 END\n")
     assert run(source).error == f"ERROR {error} IN LINE 60"
 
 
@@ -69,6 +73,8 @@ def test_a_redimensioned_array_reads_its_working_cells() -> None:
               "50 MAT B=CON[4]\n60 PRINT B[4]\n70 PRINT A[3,1]\n80 END\n")
     result = run(source)
     assert result.printer.split() == ["5", "0", "1"]
+    k_j = source.replace("40 PRINT A[2,1];A[1,2]", "35 J=1\n40 PRINT A[2,J];A[1,J+1]")
+    assert run(k_j).printer.split() == ["5", "0", "1"]
     assert result.error == "ERROR 42 IN LINE 70"
     assert run(source.replace("70 PRINT A[3,1]", "70 PRINT B[5]")).error == "ERROR 42 IN LINE 70"
 
@@ -106,3 +112,27 @@ def test_a_function_of_a_function_of_a_variable(expression: str, variable: str) 
 def test_a_function_of_a_function_of_an_unset_variable_is_error_40() -> None:
     assert run("10 X=SQR(Q)*0.5\n20 END\n").error == "ERROR 40 IN LINE 10"
     assert run("10 Q=-4\n20 X=SQR(Q)*0.5\n30 END\n").error == "ERROR 52 IN LINE 20"
+
+
+@pytest.mark.parametrize("x", ["0", "-0", "1E-99", "-1E-99", "9.99999999999E99", "-2.5", "3"])
+@pytest.mark.parametrize("relation", ["=", "#", "<", ">", "<=", ">="])
+def test_a_relation_against_zero_is_the_general_comparison(x: str, relation: str) -> None:
+    # X>0 takes the short way, X>Z with Z=0 the firmware's difference
+    source = (f"10 X={x}\n20 Z=0\n30 A=0\n40 B=0\n50 IF X{relation}0 THEN 70\n60 GOTO 80\n"
+              f"70 A=1\n80 IF X{relation}Z THEN 100\n90 GOTO 110\n100 B=1\n110 PRINT A;B\n"
+              "120 END\n")
+    a, b = printed(source)
+    assert a == b
+
+
+@pytest.mark.parametrize("unit", ["RAD", "DEG", "GRAD"])
+def test_the_angle_functions_follow_the_mode_of_the_moment(unit: str) -> None:
+    # one compiled SIN(X) in a loop that changes the mode between its calls
+    source = (f"10 X=0.5\n20 FOR I=1 TO 2\n30 PRINT SIN(X);COS(X);TAN(X);ATN(X)\n"
+              f"40 {unit}\n50 NEXT I\n60 END\n")
+    first, second = run(source).printer.splitlines()
+    plain = run(f"10 {unit}\n20 X=0.5\n30 PRINT SIN(X);COS(X);TAN(X);ATN(X)\n40 END\n")
+    assert second == plain.printer.splitlines()[0]
+    radians = run("10 X=0.5\n20 PRINT SIN(X);COS(X);TAN(X);ATN(X)\n30 END\n")
+    assert first == radians.printer.splitlines()[0]
+    assert unit == "RAD" or first != second

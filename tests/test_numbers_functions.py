@@ -14,7 +14,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import hp9830
 from hp9830.numbers import functions as F
+from hp9830.numbers.value import working_context
 from hp9830.numbers.arithmetic import div
 
 TESTS = Path(__file__).parent
@@ -214,3 +216,35 @@ def test_arctangent_odd_and_bounded(x: Decimal) -> None:
     a = F.atn(x, "RAD")
     assert F.atn(-x, "RAD") == -a
     assert abs(a) <= Decimal("1.5707963268")
+
+
+# -- remembered values ---------------------------------------------------------------------
+@pytest.mark.parametrize("name, args", [
+    ("lgt", ("123.456",)), ("log", ("0.000314",)), ("exp", ("-2.5",)),
+    ("sin", ("1.5", "DEG")), ("cos", ("400", "GRAD")), ("tan", ("0.7", "RAD")),
+    ("atn", ("-12.5", "DEG")), ("_products", ("1.00000000001", 37))])
+def test_a_remembered_value_is_the_one_computed_afresh(name, args):
+    from hp9830.numbers import functions
+    f = getattr(functions, name)
+    values = [Decimal(a) if isinstance(a, str) and a[0] in "-0123456789" else a for a in args]
+    with working_context():
+        first = f(*values)
+        again = f(*values)
+        fresh = f.__wrapped__(*values)
+    assert first == again == fresh
+
+
+def test_an_error_is_raised_again_each_time():
+    from hp9830.numbers import functions
+    from hp9830.numbers.errors import BasicError, Recoverable
+    with working_context():
+        for _ in range(2):
+            with pytest.raises(Recoverable):
+                functions.log(Decimal(0))
+            with pytest.raises(BasicError):
+                functions.lgt(Decimal(-1))
+            with pytest.raises(Recoverable):
+                functions.exp(Decimal(1000.5))
+    # and through the machine: a program that stopped at LOG(0) stops there again
+    for _ in range(2):
+        assert hp9830.run("10 X=LOG(0)\n20 END\n").error == "ERROR 102 IN LINE 10"
