@@ -257,3 +257,22 @@ def test_load_data_of_a_file_never_written_loads_nothing():
         return [s for i, s in enumerate(states) if s.startswith("ERROR") and (i == 0 or states[i - 1] != s)]
     firmware = errors(d2.with_suffix(".display.txt").read_text().splitlines())
     assert firmware[-1] == "ERROR 58 IN LINE 920" and errors(result.display) == firmware[:-1]
+
+
+def test_a_second_mark_numbers_its_files_on_from_the_first_marks_last():
+    """tests/tape/data_files/d3 (genuine firmware): MARK 4,60 then MARK 2,25 without a
+    REWIND give files 0-3 of 60 words and 4-5 of 25; STORE DATA 4 of six values fits
+    there, and LOAD DATA 0 after STORE DATA 0-2 finds file 0 (the printer up to the
+    STORE DATA of an array with elements never set, "G")."""
+    from hp9830.devices.cassette import CassetteDrive, TapeImage
+    from hp9830.devices.keyboard import Keyboard
+    from hp9830.runner import run_program
+    here = Path(__file__).parent / "tape"
+    drive = CassetteDrive(TapeImage.read(here / "blank.tape"))
+    d3 = here / "data_files" / "d3"
+    result = run_program(d3.with_suffix(".bas").read_text(),
+                         Keyboard.from_file(d3.with_suffix(".inputs")), tape=drive)
+    want = d3.with_suffix(".printer.txt").read_text().splitlines()
+    k = want.index("F")
+    assert result.printer.splitlines()[:k + 1] == want[:k + 1]
+    assert [f.header.size for f in drive.files()] == [60, 60, 60, 60, 25, 25, 25]

@@ -288,14 +288,14 @@ class CassetteDrive:
 
     def mark(self, count: int, size: int, bookkeeping: tuple[int, ...] = MARK_BOOKKEEPING) -> None:
         """MARK count,size from where the tape stands: count+1 files, numbered on from the
-        file the head is at (from 0 at the start of the tape, after a leader)."""
+        file the head is at (from 0 at the start of the tape, after a leader); the head
+        ends at the last of them."""
         tape = self._tape()
         if size < 1 or count < 1:
             raise CassetteError(60, "improper file size")
         files = tape.files()
         if self.at_start or not files and not any(c & 0x1FF == FILE_MARK for c in tape.cells):
             tape.mark(0, count + 1, size, bookkeeping=bookkeeping)
-            self.position = 0
         elif files and self.position < len(files):
             at = files[self.position]
             tape.mark(at.header.number, count + 1, size, at_cell=at.start, bookkeeping=bookkeeping)
@@ -304,7 +304,10 @@ class CassetteDrive:
                 else files[-1].start
             number = files[-1].header.number if files else 0
             tape.mark(number, count + 1, size, at_cell=first, bookkeeping=bookkeeping)
-            self.position = len(files) - 1 if files else 0
+        # the head stands at the last mark written (what followed it is lost): a second
+        # MARK numbers its files on from there (firmware probe tape/data_files/d3: MARK
+        # 4,60 then MARK 2,25 gives files 0-3 of 60 words, 4-5 of 25, the last mark 6)
+        self.position = max(0, len(tape.files()) - 1)
         self.at_start = False
         self.changed = True
 

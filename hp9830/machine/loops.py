@@ -47,7 +47,9 @@ class LoopStatements:
         frames = m.for_stack
 
         def for_loop() -> Optional[int]:
-            if after is None:
+            if after is None:               # the variable is made first: its six words
+                if name not in scalars:     # stay taken after the error (firmware probe
+                    m.unset_scalars.add(name)   # memory/for_no_next)
                 raise BasicError(48)
             scalars[name] = start()
             lim, stp = limit(), step()
