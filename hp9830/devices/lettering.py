@@ -9,8 +9,17 @@ Everything here was read from the pen moves of the genuine firmware (see
   - the line ``L`` = (−l·sin θ·d, l·cos θ), l = h % of 10000 / 0.6 (not of the
     9999 units of the paper: 12.34 % gives a line of 2057, 18.4 % one of 3067,
     ``plot_sizes``, ``rom_rules/label_angles_sizes``);
-  - the character space ``S`` = (s·cos θ·d, s·sin θ), s = l / aspect, from l
-    before it is rounded;
+  - the character space ``S`` = (l·cos θ·(d·(1/aspect)), l·sin θ·(1/aspect)): the
+    line's own parts along and across, before they are rounded, times 1/aspect;
+
+  every product and quotient is the mainframe's (``numbers.arithmetic``): a product whose
+  mantissa reaches 10 is rounded on its 13th digit, else cut, a quotient is cut to 12
+  digits, so a part that falls on half a unit goes either way
+  (``rom_rules/label_half_units``): 1.29 % at aspect 2 is l = 214.999999999, times 0.5
+  rounded to a space of 107.5, drawn as 108; 1.83 % gives 304.999999999 · 0.5 =
+  152.499999999, drawn as 152; 0.735 % is a line of 7.35 · 1.66666666666 = 12.2499999999|51
+  (·10), rounded to 122.5, drawn as 123; 3 % at distortion 0.65 is a space of
+  499.999999998 · 0.325 = 162.499999999 across (``fuzz_mix_135``);
 
   the distortion d stretches the paper's x axis after the rotation
   (``plot_distortion``: at 30° with d = 0.5 the "A" leans half as far).
@@ -34,7 +43,7 @@ from decimal import ROUND_HALF_UP, Decimal
 from functools import lru_cache
 from pathlib import Path
 
-from hp9830.numbers import TRUNCATE
+from hp9830.numbers import TRUNCATE, ArithmeticUnit
 from hp9830.numbers.trigonometry import cosine, sine
 
 FONT_PATH = Path(__file__).with_name("font.txt")
@@ -79,15 +88,20 @@ class CharacterCell:
 
     @classmethod
     def from_label(cls, height_pct: Decimal, aspect: Decimal, angle: Decimal,
-                   distortion: Decimal, unit: str = "RAD") -> "CharacterCell":
-        """The vectors a LABEL (f, height, aspect, angle, distortion) sets up."""
+                   distortion: Decimal, unit: str = "RAD",
+                   arith: ArithmeticUnit | None = None) -> "CharacterCell":
+        """The vectors a LABEL (f, height, aspect, angle, distortion) sets up, in the
+        machine's arithmetic ``arith`` (whose recoverable errors, a product beyond the
+        number range, the statement reports)."""
         h, aspect, d = (TRUNCATE.plus(Decimal(v)) for v in (height_pct, aspect, distortion))
-        line = TRUNCATE.multiply(h, UNITS_PER_PERCENT)
-        space = TRUNCATE.divide(line, aspect)
+        unit_ops = arith if arith is not None else ArithmeticUnit()
+        mul, div = unit_ops.mul, unit_ops.div
+        line = mul(h, UNITS_PER_PERCENT)
         c, s = _trig(TRUNCATE.plus(Decimal(angle)), unit)
-        mul = TRUNCATE.multiply
-        space_x, space_y = mul(mul(space, c), d), mul(space, s)
-        line_x, line_y = -mul(mul(line, s), d), mul(line, c)
+        along, across = mul(line, c), mul(line, s)
+        line_x, line_y = -mul(across, d), along
+        per_aspect = div(Decimal(1), aspect)
+        space_x, space_y = mul(along, mul(d, per_aspect)), mul(across, per_aspect)
         return cls(space=(round_unit(space_x), round_unit(space_y)),
                    line=(round_unit(line_x), round_unit(line_y)),
                    space_exact=(space_x, space_y), line_exact=(line_x, line_y))

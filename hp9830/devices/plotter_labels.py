@@ -54,7 +54,8 @@ class LabelWriting:
         d = _dec(1 if distortion is None else distortion)
         if angle is None:
             angle, unit = (0 if angle_rad is None else angle_rad), "RAD"
-        cell = CharacterCell.from_label(h, a if a != 0 else Decimal(1), _dec(angle), d, unit)
+        cell = CharacterCell.from_label(h, a if a != 0 else Decimal(1), _dec(angle), d, unit,
+                                        self.arith)
         # the four parts are each checked, then set: line up, space up, then the parts
         # across, where the distortion is: space, line; a part beyond 3072 units (18.43 %
         # is drawn, 18.5 % is not) is ERROR 81, the parts set before it staying in force with the old ones
