@@ -16,7 +16,7 @@ from lark import Token
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from .keywords import STATEMENT_KEYWORDS, longest_first
-from .operand_scan import depth_at, string_function_error, target_end
+from .operand_scan import depth_at, string_function_error, subscript_end, target_end
 
 KEYWORD = re.compile("(" + "|".join(longest_first(STATEMENT_KEYWORDS)) + ")")
 IMPLIED_TARGET = re.compile(r"[A-Z][0-9]?\$?")
@@ -185,6 +185,13 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
             return 4                # DIM A[, DIM A[], DIM A[-1], DIM A[N]: no bound
         if before is None:
             return 14               # DIM A[2];B[3], DIM A[2]B[3]: no comma after an item
+    if keyword in ("FOR", "NEXT") and text[pos:pos + 1] in ("(", "[") and statement_error is not None \
+            and re.match(r"[A-Z][0-9]?$", text[len(keyword):pos]) and subscript_end(text, pos) is None:
+        # FORM(AT F20.1: the subscript is read before the variable is found no simple
+        # one (ERROR 27), so an error inside it comes first
+        code = statement_error("X=" + text[len(keyword):])
+        if code and code != 7:
+            return code
     code = _statement_error(keyword, text, pos, expected, before)
     if code:
         return code
