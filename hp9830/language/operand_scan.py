@@ -22,9 +22,7 @@ _STRING_FUNCTION = re.compile(r"(LEN|POS|VAL)\(")
 
 def subscript_end(text: str, i: int) -> int | None:
     """The index after the bracket or parenthesis opened at ``text[i]`` (None: it is not
-    closed on the line)."""
-    opening = text[i]
-    closing = "]" if opening == "[" else ")"
+    closed on the line).  Brackets and parentheses are one kind: ``A$[L)`` is closed."""
     depth = 0
     quoted = False
     for j in range(i, len(text)):
@@ -38,7 +36,7 @@ def subscript_end(text: str, i: int) -> int | None:
         elif ch in "])":
             depth -= 1
             if depth == 0:
-                return j + 1 if ch == closing else None
+                return j + 1
     return None
 
 

@@ -75,8 +75,10 @@ def statement_keyword(text: str) -> str | None:
 CONSTANT_ERRORS = {11, 12, 13, 19}   # 19: A$=A"BC", A$=1"ABC": a number for a string
 
 
-#: a constant ending the line with an E and no exponent digits (not a line number's 20E)
-_OPEN_EXPONENT = re.compile(r"(?<![A-Z0-9.])(\d+\.?\d*|\.\d+)E[+-]?$")
+#: a constant with an E and no exponent digits (not a line number's 20E, not B1E)
+_OPEN_EXPONENT = re.compile(r"(?<![A-Z0-9.])(\d+\.?\d*|\.\d+)E(?![+-]?[0-9])")
+#: where a FORMAT line number stands (WRITE (15,200E)A$: 200 is a line number, ERROR 16)
+_FORMAT_LINE = re.compile(r"^(WRITE|OUTPUT|ENTER|LABEL)\([^,()]*,$")
 _OPERATORS = set("+-*/^<>#\u2191")
 
 
@@ -93,9 +95,11 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
     before = prefix_error(text[:pos]) if prefix_error is not None and 0 < pos < len(text) else 0
     if before in CONSTANT_ERRORS:
         return before
-    if pos >= len(text) and _OPEN_EXPONENT.search(text):
-        return 11                   # A[I]=[[I]+1E: the constant at the end has no exponent,
-        #                             found as it is read, before the missing ']'
+    for constant in _OPEN_EXPONENT.finditer(text):
+        if constant.start() < pos and text[:constant.start()].count('"') % 2 == 0 \
+                and not _FORMAT_LINE.search(text[:constant.start()]):
+            return 11               # A[I]=[[I]+1E, X=1E-*$5Y: a constant with no exponent
+            #                         digits, found as it is read (before the missing ']')
     if keyword is None:
         code = _implied_target_error(text, pos, statement_error)
         if code:

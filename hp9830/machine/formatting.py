@@ -133,6 +133,10 @@ class PrintLayout:
         #: characters it builds in the display buffer to the printer)
         self.sink = sink
         self._line = ""
+        #: where column 0 is in ``_line``: LIN 0 returns the carriage with the line kept
+        #: (the origin moves to its end), a negative LIN feeds lines with the carriage
+        #: where it stands (the origin goes below 0)
+        self._origin = 0
         self._number_start: int | None = None
         self._number_length = 0
         self._held = False
@@ -140,20 +144,23 @@ class PrintLayout:
 
     @property
     def pending(self) -> str:
-        """The text of the line being built."""
-        return self._line
+        """The text of the line being built, as the display shows it: from the last
+        carriage return on (``DISP "ABC";LIN 0;"DEF"`` shows DEF; probe lin_carriage)."""
+        return self._line[self._origin:] if self._origin > 0 else self._line
 
     @property
     def column(self) -> int:
-        """The next print column (0-based)."""
-        return len(self._line)
+        """The next print column (0-based): the carriage's, which LIN may have moved
+        apart from the length of the line."""
+        return len(self._line) - self._origin
 
     def _place(self, text: str) -> int:
         self._held = self._after_tab = False
-        if self._line and len(self._line) + len(text) > self.width:
+        if self.column > 0 and self.column + len(text) > self.width:
             self._emit(self._line)
             self._line = ""
-        start = len(self._line)
+            self._origin = 0
+        start = self.column
         self._line += text
         if self.sink is not None:
             self.sink(text)
@@ -161,10 +168,11 @@ class PrintLayout:
 
     def _pad_to(self, column: int) -> None:
         column = min(column, self.width + 1)
-        if column > len(self._line):
+        if column > self.column:
+            blanks = " " * (column - self.column)
             if self.sink is not None:
-                self.sink(" " * (column - len(self._line)))
-            self._line = self._line.ljust(column)
+                self.sink(blanks)
+            self._line += blanks
 
     def route(self, width: int, emit: Callable[[str], None],
               sink: Callable[[str], None] | None) -> None:
@@ -180,11 +188,13 @@ class PrintLayout:
         """The line becomes ``text``, which the printer does not get (an error message the
         firmware writes into the display buffer in the middle of a PRINT)."""
         self._line = text
+        self._origin = 0
         self._number_start = None
 
     def take(self) -> str:
         """The line so far, which is then empty (WRITE goes on from it)."""
         text, self._line = self._line, ""
+        self._origin = 0
         self._number_start = None
         return text
 
@@ -209,12 +219,13 @@ class PrintLayout:
         """
         self._number_start = None
         self._after_tab = True
-        if column > self.width or len(self._line) > self.width:
+        if column > self.width or self.column > self.width:
             # so does any TAB once a separator has padded the line past the width
             # (TAB(33) there ends the line, a TAB(79) after it prints an empty line:
             # firmware probes printing/print_past_width, layout_random)
             self._emit(self._line)
             self._line = ""
+            self._origin = 0
             return
         self._pad_to(column)
 
@@ -240,7 +251,7 @@ class PrintLayout:
             # (firmware probe tests/firmware/printing/std_fixed_zones)
             if self._number_start is not None:
                 self._pad_to(self._number_start + semicolon_field(self._number_length))
-            self._pad_to(-(-len(self._line) // self.ZONE) * self.ZONE)
+            self._pad_to(-(-self.column // self.ZONE) * self.ZONE)
         elif sep in (";", ""):
             if self._number_start is not None:
                 self._pad_to(self._number_start + semicolon_field(self._number_length))
@@ -255,6 +266,7 @@ class PrintLayout:
         if not open_:
             self._emit(self._line)
             self._line = ""
+            self._origin = 0
 
     def flush(self) -> None:
         """Emit the pending line if it holds any characters."""
@@ -269,6 +281,23 @@ class PrintLayout:
         """
         self._emit(self._line)
         self._line = ""
+        self._origin = 0
+        self._number_start = None
+
+    def carriage_return(self) -> None:
+        """The carriage goes back to column 0; the line is not printed and goes on
+        (LIN 0: ``"ABC";LIN 0;TAB 2;"Z"`` prints ``ABC  Z``; firmware probe lin_carriage)."""
+        self._origin = len(self._line)
+        self._number_start = None
+
+    def line_feed(self) -> None:
+        """The line is printed and the paper moves on; the carriage stays in its column
+        (a negative LIN: ``"N";LIN -1,SPA 2;"O","P"`` puts O in column 2 but P in 14,
+        the zone the carriage reaches from column 4)."""
+        column = self.column
+        self._emit(self._line)
+        self._line = ""
+        self._origin = -column
         self._number_start = None
 
     def mat_print(self, rows: list[list[str | None]], packed: bool) -> bool:

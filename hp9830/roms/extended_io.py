@@ -157,10 +157,19 @@ def spa(layout: PrintLayout, value: Decimal) -> None:
 
 
 def lin(layout: PrintLayout, value: Decimal) -> None:
-    """LIN n: the line ends, then |n|-1 empty lines; the next item starts a fresh line."""
-    n = abs(_whole(value))
-    for _ in range(n):
-        layout.terminate()
+    """LIN n: n > 0 ends the line (carriage return and line feed), then n-1 empty lines;
+    LIN 0 is the carriage return alone (the line goes on from column 0); a negative n
+    feeds |n| lines with the carriage left in its column (firmware probes
+    ``spa_lin_edges``, ``lin_carriage``)."""
+    n = _whole(value)
+    if n > 0:
+        for _ in range(n):
+            layout.terminate()
+    elif n == 0:
+        layout.carriage_return()
+    else:
+        for _ in range(-n):
+            layout.line_feed()
     layout.hold_separator()
 
 
