@@ -104,9 +104,15 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
         code = _implied_target_error(text, pos, statement_error)
         if code:
             return code
+    code = _device_header_error(text, pos, statement_error)
+    if code:
+        return code
+    if re.search(r"(^|[^A-Z])D?FC$", text[:pos]) and text[pos:pos + 1] != '"':
+        return 19                   # X=FNB(1)+FC2): FC wants a quoted name first
     tab = _tab_error(text, keyword, pos)
-    if tab:
-        return tab
+    if tab and not (text.startswith(("TAB", "SPA", "LIN"), pos) and "EQUAL" in expected
+                    and not expected & OPERAND_START):
+        return tab                  # (FORMTA BLEN: FOR M, then no '=': ERROR 30)
     assigned = re.match(r'(LET)?[A-Z]\$(\[[^]]*\])?=', text)
     if assigned is not None and pos >= assigned.end() and not re.match(r'[A-Z]\$|"', text[assigned.end():]):
         return 19                   # A$=-"ABC", A$=(B+CX)/2, X$=P#S(A$,"B"): the operand
@@ -318,6 +324,25 @@ def _implied_target_error(text: str, pos: int, statement_error) -> int | None:
     return 5                        # A$#B$[1,2], A$+=B$: a string target is no operand
 
 
+def _device_header_error(text: str, pos: int, statement_error) -> int | None:
+    """WRITE/OUTPUT/ENTER (select code, FORMAT line): after a whole select code anything
+    but ',' is ERROR 14 (WRITE (15), ENTER (PI13,20)); after the FORMAT line OUTPUT and
+    ENTER may name a conversion table, so anything but ',' or ')' is 14 there too
+    (OUTPUT (13,2TAB0)X; WRITE (15,1X00) is 16)."""
+    header = re.match(r"(WRITE|OUTPUT|ENTER)\(", text)
+    if header is None or pos >= len(text) or depth_at(text, pos) != 1 or statement_error is None:
+        return None
+    inside = text[header.end():pos]
+    if "," not in inside:
+        if inside and text[pos] != "," and statement_error("X=" + inside) is None:
+            return 14
+        return None
+    select, _, line = inside.partition(",")
+    if header.group(1) != "WRITE" and re.fullmatch(r"[0-9]+|\*", line) and text[pos] not in ",)":
+        return 14
+    return None
+
+
 def _string_operand(text: str, pos: int) -> bool:
     """Whether reading stopped at a string variable that is an operator's operand."""
     start = pos - 1 if text[pos:pos + 1] == "$" else pos
@@ -402,8 +427,13 @@ def _tab_error(text: str, keyword: str | None, pos: int) -> int:
             continue                # not inside the keyword (PRINTABS-1 is PRINT ABS-1)
         if keyword not in LIST_STATEMENTS | {"WRITE", "OUTPUT"} or not _TAB_ITEM_START.match(text[:i]):
             # right after an item it is a second item without a separator (PRINT 1 TAB 3)
-            list_item_end = keyword in LIST_STATEMENTS and (text[i - 1].isalnum() or text[i - 1] in ")]")
-            return 8 if list_item_end else 6
+            item_end = (text[i - 1].isalnum() or text[i - 1] in ")]$") and not re.search(
+                r"(THEN|TO|STEP|OF|AND|OR|NOT|GOTO|GOSUB|IF|FN[A-Z]?)$", text[:i])
+            if item_end:
+                # after a whole operand: PRINT 1 TAB 3 wants a separator (8), elsewhere
+                # the statement has ended (X=.5+2TAB, X=RTABD(1): ERROR 7)
+                return 8 if keyword in LIST_STATEMENTS else 7
+            return 6
         if re.match(r"[A-Z]\$", text[i + 3:]):
             return 18
     return 0

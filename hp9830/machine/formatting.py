@@ -292,12 +292,11 @@ class PrintLayout:
 
     def line_feed(self) -> None:
         """The line is printed and the paper moves on; the carriage stays in its column
-        (a negative LIN: ``"N";LIN -1,SPA 2;"O","P"`` puts O in column 2 but P in 14,
-        the zone the carriage reaches from column 4)."""
-        column = self.column
-        self._emit(self._line)
-        self._line = ""
-        self._origin = -column
+        and the display keeps its line, going on from there (a negative LIN:
+        ``"N";LIN -1,SPA 2;"O","P"`` prints O in column 2 but P in 14, the zone the
+        carriage reaches from column 4; ``DISP A$,C$,LIN -3;1/3`` shows the number in
+        column 30 of the line; firmware probes lin_carriage, print_strings_4)."""
+        self._emit(self._line)          # the printer's line; the display keeps showing it
         self._number_start = None
 
     def mat_print(self, rows: list[list[str | None]], packed: bool) -> bool:
