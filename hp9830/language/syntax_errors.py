@@ -109,10 +109,6 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
         return code
     if re.search(r"(^|[^A-Z])D?FC$", text[:pos]) and text[pos:pos + 1] != '"':
         return 19                   # X=FNB(1)+FC2): FC wants a quoted name first
-    tab = _tab_error(text, keyword, pos)
-    if tab and not (text.startswith(("TAB", "SPA", "LIN"), pos) and "EQUAL" in expected
-                    and not expected & OPERAND_START):
-        return tab                  # (FORMTA BLEN: FOR M, then no '=': ERROR 30)
     assigned = re.match(r'(LET)?[A-Z]\$(\[[^]]*\])?=', text)
     if assigned is not None and pos >= assigned.end() and not re.match(r'[A-Z]\$|"', text[assigned.end():]):
         return 19                   # A$=-"ABC", A$=(B+CX)/2, X$=P#S(A$,"B"): the operand
@@ -122,6 +118,14 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
     function = string_function_error(text, pos)
     if function is not None:
         return function             # IF POS(A$B$)>0 ... 14, IF POS(A$,B$>0 ... 16
+    tab = _tab_error(text, keyword, pos)
+    if tab and not (text.startswith(("TAB", "SPA", "LIN"), pos) and ("EQUAL" in expected or "INT" in expected)
+                    and not expected & OPERAND_START) \
+            and not (keyword in LIST_STATEMENTS and before == 6) \
+            and not (text.startswith(("TAB", "SPA", "LIN"), pos) and _FORMAT_LINE.search(text[:pos])):
+        # (FORMTA BLEN: FOR M, then no '=': ERROR 30; THEN TAB 60: no line number, 4;
+        # DISP ;XSPA3): the list is wrong before, 6; ENTER (13,TAB20A): no FORMAT line, 4)
+        return tab
     written = re.match(r"(WRITE|OUTPUT|ENTER)\([^(),]*,([0-9]+)\)", text)
     if written is not None and pos >= written.end() and not 1 <= int(written.group(2)) <= 9999:
         return 4                    # WRITE (15,0)A$,[  ENTER (13,0)EA,B: the FORMAT line is read first
@@ -172,7 +176,7 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
                                     # for a missing separator (probe entry/ee_strings2)
     if keyword in ("WRITE", "OUTPUT") and 0 < pos < len(text) and before is None:
         return 6                    # WRITE (15,900);  WRITE (15,900)X;;  WRITE (15,10)A B
-    if keyword in ("WRITE", "OUTPUT", "LABEL") and {"INT", "STAR"} <= expected:
+    if keyword in ("WRITE", "OUTPUT", "ENTER", "LABEL") and {"INT", "STAR"} <= expected:
         return 4                    # WRITE (15,)  WRITE (15,X)A  LABEL ()*"AB": no FORMAT line
     if keyword is None:
         target = IMPLIED_TARGET.match(text)
@@ -351,7 +355,7 @@ def _string_operand(text: str, pos: int) -> bool:
     if text[start - 1] == "=" and (text.startswith("IF") or depth_at(text, start) > 0):
         return True                 # IF 1=A$ THEN 20, A$[2,3=B$: a string after a number's
         #                             relation (inside a subscript '=' is one)
-    return text[start - 1] in "+-*/^(<>#" or re.search(r"(AND|OR|NOT|TO|STEP|GOTO|GOSUB)$", text[:start]) is not None \
+    return text[start - 1] in "+-*/^([<>#" or re.search(r"(AND|OR|NOT|TO|STEP|GOTO|GOSUB)$", text[:start]) is not None \
         or _NUMERIC_FUNCTION.search(text[:start]) is not None
     #                               IF SIN A$<="M": the operand of a numeric function
 
