@@ -203,12 +203,16 @@ def test_products_are_rounded_half_up():
 @pytest.mark.parametrize("lines, message", [
     ("10 DIM A[2,2]\n20 MAT A=IDN\n30 MAT A=A*A\n40 END", "ERROR 31 IN LINE 30"),
     ("10 DIM A[2,2]\n20 MAT A=IDN\n30 MAT A=TRN(A)\n40 END", "ERROR 31 IN LINE 30"),
-    ("10 DIM A[2,2],D[2,2]\n20 MAT A=(3)*D\n30 END", "ERROR 41 IN LINE 20"),
+    # an operand never set: ERROR 40, as for any value never set (firmware probe
+    # tests/firmware/matrix/mat_unset, line 400: MAT C=(2)*B)
+    ("10 DIM A[2,2],D[2,2]\n20 MAT A=(3)*D\n30 END", "ERROR 40 IN LINE 20"),
     # an undeclared array in a MAT statement: ERROR 38 when RUN prepares the program, on
     # this machine with the Advanced Programming ROMs (firmware case tests/oracle/lang_prerun)
     ("10 DIM A[2,2]\n20 MAT Z=ZER\n30 END", "ERROR 38"),
     ("10 DIM A[2,2]\n20 MAT PRINT Z\n30 END", "ERROR 38"),
-    ("10 DIM A[2,3],B[2,2]\n20 MAT A=CON\n30 MAT B=INV(A)\n40 END", "ERROR 66 IN LINE 30"),
+    # INV: the target's shape first (69), then the squareness (66); firmware probe
+    # tests/firmware/matrix/mat_inv_shapes, line 100
+    ("10 DIM A[2,3],B[2,2]\n20 MAT A=CON\n30 MAT B=INV(A)\n40 END", "ERROR 69 IN LINE 30"),
     ("10 DIM A[2,3]\n20 MAT A=CON\n30 PRINT DET(A)\n40 END", "ERROR 66 IN LINE 30"),
     ("10 DIM A[2,3]\n20 MAT A=IDN\n30 END", "ERROR 66 IN LINE 20"),
     ("10 DIM D[3,3]\n20 MAT D=CON[4,4]\n30 END", "ERROR 67 IN LINE 20"),
@@ -240,7 +244,8 @@ def test_mat_print_stops_at_the_first_element_never_set():
 def test_load_data_of_a_file_never_written_loads_nothing():
     """tests/tape/data_files/d2 (genuine firmware): LOAD DATA of files marked but never
     written goes on with the arrays as they were; more values than the array ERROR 60;
-    the printer up to the TLIST that ended the firmware's run with ERROR 58."""
+    after the last file was read the program's REWIND leaves the tape there and its TLIST
+    is ERROR 58."""
     from hp9830.devices.cassette import CassetteDrive, TapeImage
     from hp9830.devices.keyboard import Keyboard
     from hp9830.runner import run_program
@@ -256,14 +261,13 @@ def test_load_data_of_a_file_never_written_loads_nothing():
     def errors(states):
         return [s for i, s in enumerate(states) if s.startswith("ERROR") and (i == 0 or states[i - 1] != s)]
     firmware = errors(d2.with_suffix(".display.txt").read_text().splitlines())
-    assert firmware[-1] == "ERROR 58 IN LINE 920" and errors(result.display) == firmware[:-1]
+    assert firmware[-1] == "ERROR 58 IN LINE 920" and errors(result.display) == firmware
 
 
 def test_a_second_mark_numbers_its_files_on_from_the_first_marks_last():
     """tests/tape/data_files/d3 (genuine firmware): MARK 4,60 then MARK 2,25 without a
     REWIND give files 0-3 of 60 words and 4-5 of 25; STORE DATA 4 of six values fits
-    there, and LOAD DATA 0 after STORE DATA 0-2 finds file 0 (the printer up to the
-    STORE DATA of an array with elements never set, "G")."""
+    there, and LOAD DATA 0 after STORE DATA 0-2 finds file 0."""
     from hp9830.devices.cassette import CassetteDrive, TapeImage
     from hp9830.devices.keyboard import Keyboard
     from hp9830.runner import run_program
@@ -272,7 +276,27 @@ def test_a_second_mark_numbers_its_files_on_from_the_first_marks_last():
     d3 = here / "data_files" / "d3"
     result = run_program(d3.with_suffix(".bas").read_text(),
                          Keyboard.from_file(d3.with_suffix(".inputs")), tape=drive)
-    want = d3.with_suffix(".printer.txt").read_text().splitlines()
-    k = want.index("F")
-    assert result.printer.splitlines()[:k + 1] == want[:k + 1]
-    assert [f.header.size for f in drive.files()] == [60, 60, 60, 60, 25, 25, 25]
+    assert result.printer == d3.with_suffix(".printer.txt").read_text()
+    assert [f.header.size for f in drive.image.files()] == [60, 60, 60, 60, 25, 25, 25]
+
+
+def _errors(states):
+    return [s for i, s in enumerate(states) if s.startswith("ERROR") and (i == 0 or states[i - 1] != s)]
+
+
+@pytest.mark.parametrize("name", ["d3", "d4", "d5", "d6"])
+def test_tape_statements_in_a_program(name):
+    """tests/tape/data_files/d3-d6 (genuine firmware, its README): a REWIND run by the
+    program leaves the tape where it stands, a TLIST run by it the head past the last
+    file (ERROR 58 for the next tape statement), an element never set is stored as such;
+    the printer and the errors of each run."""
+    from hp9830.devices.cassette import CassetteDrive, TapeImage
+    from hp9830.devices.keyboard import Keyboard
+    from hp9830.runner import run_program
+    here = Path(__file__).parent / "tape"
+    drive = CassetteDrive(TapeImage.read(here / "blank.tape"))
+    case = here / "data_files" / name
+    result = run_program(case.with_suffix(".bas").read_text(),
+                         Keyboard.from_file(case.with_suffix(".inputs")), tape=drive)
+    assert result.printer == case.with_suffix(".printer.txt").read_text()
+    assert _errors(result.display) == _errors(case.with_suffix(".display.txt").read_text().splitlines())

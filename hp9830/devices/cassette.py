@@ -280,9 +280,17 @@ class CassetteDrive:
         """The files from where the tape stands (TLIST lists those)."""
         return self.files()[self.position:]
 
-    def tlist(self) -> list[str]:
+    def tlist(self, to_the_end: bool = False) -> list[str]:
+        """TLIST: the files from where the tape stands (ERROR 58 past the last one).  Run
+        by a program it leaves the head past the last file, so that the next tape
+        statement is ERROR 58 (firmware probes tape/data_files/d3, d5); typed at the
+        keyboard at the last file (a LOAD after it finds its file: tests/tape t1_read)."""
+        files = self.files()
+        if self.at_clear_leader or files and self.position >= len(files):
+            self.at_clear_leader = True
+            raise CassetteError(58, "the tape stands past its last file: REWIND it")
         rows = [f.header.tlist_row() for f in self.from_position()]
-        self.position = max(0, len(self.files()) - 1)
+        self.position = len(files) if to_the_end else max(0, len(files) - 1)
         self.at_start = False
         return rows
 

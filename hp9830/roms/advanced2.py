@@ -10,7 +10,8 @@ What each does, as firmware runs show it (``tests/firmware/advanced2``):
   (``SEARCH A,C,k,v,X``: the row of the first such element of column k), 0 if there is
   none; k beyond the array's working size is ERROR 42.
 * ``SORT A,R,k1,k2...`` puts the columns in the order of row k1 (ties by row k2 ...);
-  ``SORT A,C,...`` the rows in the order of column k1.
+  ``SORT A,C,...`` the rows in the order of column k1, by a Shell sort (equal keys
+  far apart can change places).
 * ``SERROR X,n`` sends every later error to line n with its number in X.
 * ``STRING`` stops with ERROR 72 and ``RELOCATE`` with ERROR 61 on this machine; ``MAW``
   shows nothing.  The details are at each function and in ``docs/keywords.md``.
@@ -103,22 +104,41 @@ def _search(compiler: Compiler, index: int, st: syntax.Search) -> Op:
 
 
 # -- SORT ------------------------------------------------------------------------------------
+def shell_order(keys: list[list[Decimal]]) -> list[int]:
+    """The order SORT leaves: Shell's sort with the gaps n//2, n//4, ... 1, each pass an
+    insertion along the gap, a place passed over only by a greater key.  Equal keys far
+    apart can change their order (firmware probes advanced2/ap2_sort_shell: 24 lists of
+    keys 1-4 with ties, by row and by column; keys -0.39 4 4 -2 come out -2 -0.39 4 4
+    with the two 4s exchanged, 2 1 2 1 keep the order of the equal keys)."""
+    order = list(range(len(keys)))
+    gap = len(order) // 2
+    while gap:
+        for i in range(gap, len(order)):
+            moving, j = order[i], i
+            while j >= gap and keys[order[j - gap]] > keys[moving]:
+                order[j] = order[j - gap]
+                j -= gap
+            order[j] = moving
+        gap //= 2
+    return order
+
+
 def sort_array(array: NumArray, by: str, keys: list[int]) -> None:
     """SORT A,R,k1,k2...: the columns put in the ascending order of row k1 (ties by row k2
-    ...); SORT A,C,...: the rows in the order of column k1.  Equal keys keep their order.
+    ...); SORT A,C,...: the rows in the order of column k1 (``shell_order``).
     A key outside the working size is ERROR 42, an element never set ERROR 40."""
     rows, cols = array.work_rows, array.work_cols
     lines = [line_of(array, by, k) for k in keys]          # the keys first (ap2_sort7)
     if any(v is None for v in array.cells[:rows * cols]):
         raise BasicError(40)                # every element moves: all must be set
     if by == "R":
-        order = sorted(range(cols), key=lambda j: [line[j][1] for line in lines])
+        order = shell_order([[line[j][1] for line in lines] for j in range(cols)])
         old = array.cells[:rows * cols]
         for i in range(rows):
             for new_j, j in enumerate(order):
                 array.cells[i * cols + new_j] = old[i * cols + j]
     else:
-        order = sorted(range(rows), key=lambda i: [line[i][1] for line in lines])
+        order = shell_order([[line[i][1] for line in lines] for i in range(rows)])
         old = array.cells[:rows * cols]
         for new_i, i in enumerate(order):
             array.cells[new_i * cols:(new_i + 1) * cols] = old[i * cols:(i + 1) * cols]

@@ -155,10 +155,15 @@ def execute(m, st: CassetteStatement, args) -> None:
     kw, kind = st.keyword, st.kind
     number = (lambda: _number(m, None, args[0])) if args else (lambda: 0)
     if kw == "REWIND":
-        d.rewind()
+        # a REWIND the program runs leaves the tape where it stands: TLIST next lists from
+        # there, and after a search ran off the end the next tape statement is ERROR 58;
+        # typed at the keyboard it rewinds (firmware probes tape/data_files/d2, d4, d5)
+        if not _running(m, st):
+            d.rewind()
     elif kw == "TLIST":
+        rows = d.tlist(to_the_end=_running(m, st))
         m.printer.print_line("", echo=False)
-        for row in d.tlist():
+        for row in rows:
             m.printer.print_line(row, echo=False)
     elif kw == "FIND":
         d.find(number())
@@ -258,6 +263,11 @@ def go_on(m, keyword: str, at: int | None, current: int | None) -> int:
     return next((i for i, line in enumerate(m.lines) if line.number > current), len(m.lines))
 
 
+#: the four words of a number never set, in a data file as in memory (firmware probe
+#: tape/data_files/d5: STORE DATA of A[4] with only A[2] set, LOAD DATA back: B[1] ERROR 40)
+UNSET_WORDS = [0x8000] * 4
+
+
 def data_words(m, names) -> list[int]:
     out: list[int] = []
     for name in names:
@@ -268,17 +278,16 @@ def data_words(m, names) -> list[int]:
             values = [m.scalars[name]]
         else:
             raise BasicError(40)
-        for v in values:
-            if v is None:
-                raise BasicError(41)
-            out += pw.number_words(v)
+        for v in values:                # an element never set is stored as never set
+            out += UNSET_WORDS if v is None else pw.number_words(v)
     if not out:
         raise BasicError(60)
     return out
 
 
 def put_data(m, names, words: list[int]) -> None:
-    values = [pw.words_number(words[i:i + 4]) for i in range(0, len(words) - 3, 4)]
+    values = [None if words[i:i + 4] == UNSET_WORDS else pw.words_number(words[i:i + 4])
+              for i in range(0, len(words) - 3, 4)]
     for name in names:
         array = m.arrays.get(name)
         if array is not None:

@@ -4,7 +4,8 @@ The ROM's statements (``MatRead``, ``MatPrint``, ``MatAssign``, ``Redim``) and i
 function register themselves with the machine's compilers when this module is imported.
 
 Arithmetic goes through the machine's 12-digit ``Arithmetic``; errors are the ROM's:
-31 target on the right of * or TRN, 41 operand never filled, 66 not square, 67 working
+31 target on the right of * or TRN, 40 an operand element never set (41 an array
+the run has not made), 66 not square, 67 working
 size above the DIM size, 68 singular in INV (the target is left holding zeros), 69 sizes
 do not conform.  MAT * sums the rounded products one by one, each sum rounded (the
 thesis's STRESP digits, Figure 6-9, need exactly this: a product sum rounded only once
@@ -37,7 +38,7 @@ class MatrixROM:
         return array
 
     def values(self, name: str) -> Matrix:
-        return self.array(name).rows_of_values()
+        return self.array(name).rows_of_values(40)
 
     # -- statements -------------------------------------------------------------------------
     def redim(self, name: str, dims: list[int]) -> None:
@@ -75,7 +76,7 @@ class MatrixROM:
         array = self.array(name)
         if array.work_rows != array.work_cols:
             raise BasicError(66)
-        return self._determinant(array.rows_of_values())
+        return self._determinant(array.rows_of_values(40))
 
     def assign(self, st: ast.MatAssign, scalar: Decimal | None, dims: list[int]) -> None:
         target = self.m.arrays.get(st.target)
@@ -95,7 +96,7 @@ class MatrixROM:
             return
         # the shapes are checked before any element is read (firmware probe matrix/
         # mat_order: MAT C=B*A of a B never set is ERROR 69, MAT A=INV(B) of a 2x3 B into
-        # a 3x3 A ERROR 69, DET of a 2x3 B ERROR 66, not the unset elements' ERROR 41)
+        # a 3x3 A ERROR 69, DET of a 2x3 B ERROR 66, not the unset elements' ERROR 40)
         arrays = [self.array(n) for n in st.operands]
         shapes = [(a.work_rows, a.work_cols) for a in arrays]
         target_shape = (target.work_rows, target.work_cols)
@@ -104,61 +105,66 @@ class MatrixROM:
         if op == "mul" and (shapes[0][1] != shapes[1][0]
                             or target_shape != (shapes[0][0], shapes[1][1])):
             raise BasicError(69)
-        if op == "inv":                 # the rows first: a 2x3 into a 3x3 is 69, into
-            if target_shape[0] != shapes[0][0]:     # a 2x2 66 (not square)
+        if op == "inv":                 # the shape first (A[2,2]=INV(B) of a 2x3 B is 69
+            if target_shape != shapes[0]:   # too), then the squareness (B=INV(B): 66)
                 raise BasicError(69)
             if shapes[0][0] != shapes[0][1]:
                 raise BasicError(66)
-            if target_shape != shapes[0]:
-                raise BasicError(69)
         if op in ("copy", "add", "sub", "scalar") and target_shape != shapes[0]:
             raise BasicError(69)
         if op == "trn" and target_shape != shapes[0][::-1]:
             raise BasicError(69)
-        # an element never set: ERROR 40 for TRN (as for MAT PRINT), 41 for the others
-        operands = [a.rows_of_values(40 if op == "trn" else 41) for a in arrays]
-        if op == "copy":
-            result = [row[:] for row in operands[0]]
-        elif op in ("add", "sub"):
-            a, b = operands
-            if _shape(a) != _shape(b):
-                raise BasicError(69)
-            f = ar.add if op == "add" else ar.sub
-            result = [[f(x, y) for x, y in zip(ra, rb)] for ra, rb in zip(a, b)]
-        elif op == "scalar":
-            result = [[ar.mul(scalar, x) for x in row] for row in operands[0]]
-        elif op == "mul":
-            a, b = operands
-            if len(a[0]) != len(b):
-                raise BasicError(69)
-            result = [[_dot(ar, row, [b[k][j] for k in range(len(b))]) for j in range(len(b[0]))]
-                      for row in a]
-            if (target.work_rows, target.work_cols) != _shape(result):
-                raise BasicError(69)
+        if op == "copy" and arrays[0] is target:
+            return                      # MAT D=D reads nothing (an array never set too)
+        self._compute(op, target, arrays, scalar)
+
+    def _compute(self, op: str, target: NumArray, arrays: list[NumArray],
+                 scalar: Decimal | None) -> None:
+        """The result written into the target element by element, row by row, as it is
+        worked out: an operand element never set stops it with ERROR 40 and the elements
+        written before stay (firmware probe matrix/mat_unset: after MAT C=A*B, which
+        clears C first, and MAT C=INV(B) of a B whose last element was never set, C holds
+        B's other elements and a zero).  MAT * clears the target, then adds the products
+        into each element in turn; INV copies its operand into the target first."""
+        ar = self.m.arith
+        cells, cols = target.cells, target.work_cols
+        rows = target.work_rows
+        get = [_reader(a) for a in arrays]
+        if op in ("copy", "add", "sub", "scalar"):
+            f = {"copy": lambda i, j: get[0](i, j),
+                 "add": lambda i, j: ar.add(get[0](i, j), get[1](i, j)),
+                 "sub": lambda i, j: ar.sub(get[0](i, j), get[1](i, j)),
+                 "scalar": lambda i, j: ar.mul(scalar, get[0](i, j))}[op]
+            for i in range(rows):
+                for j in range(cols):
+                    cells[i * cols + j] = f(i, j)
         elif op == "trn":
-            a = operands[0]
-            result = [[a[i][j] for i in range(len(a))] for j in range(len(a[0]))]
+            for i in range(rows):
+                for j in range(cols):
+                    cells[i * cols + j] = get[0](j, i)
+        elif op == "mul":
+            a, b = arrays
+            inner = a.work_cols
+            if target is a or target is b:  # (refused at entry: ERROR 31)
+                raise BasicError(31)
+            cells[:rows * cols] = [ZERO] * (rows * cols)
+            for i in range(rows):
+                for j in range(cols):
+                    for k in range(inner):
+                        cells[i * cols + j] = ar.add(cells[i * cols + j],
+                                                     ar.mul(get[0](i, k), get[1](k, j)))
         elif op == "inv":
-            a = operands[0]
-            if len(a) != len(a[0]):
-                raise BasicError(66)
-            if (target.work_rows, target.work_cols) != _shape(a):
-                raise BasicError(69)
+            for i in range(rows):
+                for j in range(cols):
+                    cells[i * cols + j] = get[0](i, j)
+            a = target.rows_of_values(40)
             inverse = self._invert(a)
             if inverse is None:
-                if len(a) * len(a) <= target.capacity:
-                    target.fill([[ZERO] * len(a) for _ in a])
+                target.fill([[ZERO] * len(a) for _ in a])
                 raise BasicError(68)
-            result = inverse
+            target.fill(inverse)
         else:
             raise BasicError(31)
-        # the target keeps its working size: a result of another shape is ERROR 69, for
-        # MAT B=A, A+B, (k)*A, TRN and INV alike (firmware probe tests/firmware/matrix/
-        # mat_conform: MAT B=A of a 2x2 A into a 3x3 B); only CON, ZER, IDN and MAT READ
-        # with a new size redimension
-        if (target.work_rows, target.work_cols) != _shape(result):
-            raise BasicError(69)
-        target.fill(result)
 
     # -- elimination in 12-digit arithmetic -------------------------------------------------
     # Both routines use the machine's own operations (products and sums rounded, quotients
@@ -224,12 +230,16 @@ def _shape(a: Matrix) -> tuple[int, int]:
     return len(a), len(a[0]) if a else 0
 
 
-def _dot(ar, xs, ys) -> Decimal:
-    """x1*y1 + x2*y2 + ... in order, every product and every partial sum rounded to 12 digits."""
-    total = ZERO
-    for x, y in zip(xs, ys):
-        total = ar.add(total, ar.mul(x, y))
-    return total
+def _reader(array: NumArray):
+    """(i, j) -> the working element (0-based), ERROR 40 if it was never set."""
+    cells, cols = array.cells, array.work_cols
+
+    def get(i: int, j: int) -> Decimal:
+        v = cells[i * cols + j]
+        if v is None:
+            raise BasicError(40)
+        return v
+    return get
 
 
 # -- the statements, compiled --------------------------------------------------------------
