@@ -284,10 +284,11 @@ def _errors(states):
     return [s for i, s in enumerate(states) if s.startswith("ERROR") and (i == 0 or states[i - 1] != s)]
 
 
-@pytest.mark.parametrize("name", ["d3", "d4", "d5", "d6"])
+@pytest.mark.parametrize("name", ["d3", "d4", "d5", "d6", "d7"])
 def test_tape_statements_in_a_program(name):
-    """tests/tape/data_files/d3-d6 (genuine firmware, its README): a REWIND run by the
-    program leaves the tape where it stands, a TLIST run by it the head past the last
+    """tests/tape/data_files/d3-d7 (genuine firmware, its README): a REWIND or FIND run by
+    the program is cut short by the next tape statement unless 3 s pass (WAIT 3000) before
+    it, a TLIST run by it leaves the head past the last
     file (ERROR 58 for the next tape statement), an element never set is stored as such;
     the printer and the errors of each run."""
     from hp9830.devices.cassette import CassetteDrive, TapeImage

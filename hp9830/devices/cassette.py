@@ -29,6 +29,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Callable
 
 from hp9830.outfiles import write_atomic
 
@@ -223,6 +224,11 @@ def blank_cells() -> list[int]:
     return [0] * BLANK_LEADER + [FILE_MARK] + [0] * BLANK_TRAILER
 
 
+#: the time a REWIND or FIND run by a program needs before the next tape statement (a
+#: WAIT 3000 was enough in firmware probe tape/data_files/d7; shorter waits not measured)
+MOTION_MS = 3000.0
+
+
 class CassetteDrive:
     """The drive with a cassette in it: the tape, where it stands, and the file operations.
 
@@ -239,6 +245,26 @@ class CassetteDrive:
         self.at_start = False
         self.at_clear_leader = False
         self.changed = False
+        #: a REWIND or FIND a program ran: the motion and the clock (ms) it began at
+        self.pending: tuple[Callable[[], None], float] | None = None
+
+    def begin(self, motion: Callable[[], None], now: float) -> None:
+        """A REWIND or FIND run by a program only starts the tape moving."""
+        self.pending = (motion, now)
+
+    def settle(self, now: float | None) -> None:
+        """Before the next tape statement: a motion a program began has finished when
+        ``MOTION_MS`` have passed since (``now`` None: typed at the keyboard, after the
+        program halted); else the statement cuts it short and the head stays where it
+        was (firmware probes tape/data_files/d4-d7: ``REWIND`` then ``TLIST`` lists from
+        where the tape stood, ``FIND 0`` then ``TLIST`` too; with ``WAIT 3000`` between
+        REWIND and TLIST all the files are listed)."""
+        if self.pending is None:
+            return
+        motion, started = self.pending
+        self.pending = None
+        if now is None or now - started >= MOTION_MS:
+            motion()
 
     def _tape(self) -> TapeImage:
         if self.image is None:
@@ -260,18 +286,19 @@ class CassetteDrive:
         except TapeError as err:
             raise CassetteError(59, str(err)) from err
 
-    def find(self, number: int) -> TapeFile:
+    def find(self, number: int, move: bool = True) -> TapeFile:
         """FIND n: the head moves to file n (ERROR 58: clear leader, n is not on the tape,
         or the head stands past the last file marked: the firmware reads on into the
-        clear leader there, ``tests/tape/link``)."""
+        clear leader there, ``tests/tape/link``); ``move`` False: the checks alone."""
         files = self.files()
         if files and self.position >= len(files):
             self.at_clear_leader = True
             raise CassetteError(58, "the tape stands past its last file: REWIND it")
         for index, f in enumerate(files):
             if f.header.number == number:
-                self.position = index
-                self.at_start = False
+                if move:
+                    self.position = index
+                    self.at_start = False
                 return f
         self.at_clear_leader = True
         raise CassetteError(58, f"file {number} is not on the tape")

@@ -153,15 +153,25 @@ def _in_program(m, st) -> bool:
 def execute(m, st: CassetteStatement, args) -> None:
     d = drive(m)
     kw, kind = st.keyword, st.kind
+    running = _running(m, st)
+    d.settle(m.clock_ms if running else None)
     number = (lambda: _number(m, None, args[0])) if args else (lambda: 0)
     if kw == "REWIND":
-        # a REWIND the program runs leaves the tape where it stands: TLIST next lists from
-        # there, and after a search ran off the end the next tape statement is ERROR 58;
-        # typed at the keyboard it rewinds (firmware probes tape/data_files/d2, d4, d5)
-        if not _running(m, st):
+        # run by a program it starts the tape back (``CassetteDrive.settle``): a TLIST at
+        # once lists from where the tape stood, and after a search ran off the end the
+        # next tape statement is ERROR 58 (firmware probes tape/data_files/d2, d4-d7)
+        if running:
+            if d.image is None:
+                raise BasicError(58)
+            d.begin(d.rewind, m.clock_ms)
+        else:
             d.rewind()
+    elif kw == "FIND" and running:
+        n = number()
+        d.find(n, move=False)
+        d.begin(lambda: d.find(n), m.clock_ms)
     elif kw == "TLIST":
-        rows = d.tlist(to_the_end=_running(m, st))
+        rows = d.tlist(to_the_end=running)
         m.printer.print_line("", echo=False)
         for row in rows:
             m.printer.print_line(row, echo=False)
