@@ -79,6 +79,7 @@ CONSTANT_ERRORS = {11, 12, 13, 19}   # 19: A$=A"BC", A$=1"ABC": a number for a s
 _OPEN_EXPONENT = re.compile(r"(?<![A-Z0-9.])(\d+\.?\d*|\.\d+)E(?![+-]?[0-9])")
 #: where a FORMAT line number stands (WRITE (15,200E)A$: 200 is a line number, ERROR 16)
 _FORMAT_LINE = re.compile(r"^(WRITE|OUTPUT|ENTER|LABEL)\([^,()]*,$")
+_WORD_AFTER_OPERAND = re.compile(r"(SIN|COS|TAN|ATN|EXP|LOG|LGT|SQR|ABS|INT|SGN|RND|LEN|POS|VAL|PI)")
 _OPERATORS = set("+-*/^<>#\u2191")
 
 
@@ -119,13 +120,17 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
     if function is not None:
         return function             # IF POS(A$B$)>0 ... 14, IF POS(A$,B$>0 ... 16
     tab = _tab_error(text, keyword, pos)
-    if tab and not (text.startswith(("TAB", "SPA", "LIN"), pos) and ("EQUAL" in expected or "INT" in expected)
+    if tab and not (text.startswith(("TAB", "SPA", "LIN"), pos)
+                    and ("EQUAL" in expected or "INT" in expected or (keyword == "IF" and "THEN" in expected))
                     and not expected & OPERAND_START) \
             and not (keyword in LIST_STATEMENTS and before == 6) \
             and not (text.startswith(("TAB", "SPA", "LIN"), pos) and _FORMAT_LINE.search(text[:pos])):
         # (FORMTA BLEN: FOR M, then no '=': ERROR 30; THEN TAB 60: no line number, 4;
         # DISP ;XSPA3): the list is wrong before, 6; ENTER (13,TAB20A): no FORMAT line, 4)
         return tab
+    if 0 < pos < len(text) and depth_at(text, pos) > 0 and re.match(_WORD_AFTER_OPERAND, text[pos:]) \
+            and re.search(r"[A-Z0-9$\])]$", text[:pos]) and not re.search(r"(FN|[A-Z]{2})$", text[:pos]):
+        return 16                   # B$[I,J LEN+1]: after an operand the subscript wants ']'
     written = re.match(r"(WRITE|OUTPUT|ENTER)\([^(),]*,([0-9]+)\)", text)
     if written is not None and pos >= written.end() and not 1 <= int(written.group(2)) <= 9999:
         return 4                    # WRITE (15,0)A$,[  ENTER (13,0)EA,B: the FORMAT line is read first
@@ -171,8 +176,9 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
         # is the missing separator (PRINT 1 PRINT, PRINT A$+B$: ERROR 8)
         return 6 if text[pos] in ",;" else 8
     if keyword == "WRITE" and 0 < pos < len(text) and before is None \
-            and re.search(r"[A-Z]\$(\[[^]]*\])?$", text[:pos]) and text[pos] not in ",;":
-        return 8                    # WRITE (15,10)A$X, A$[1]X: the String ROM's list, PRINT's error
+            and re.search(r"\)[^)]*[A-Z]\$", text[:pos]) and text[pos] not in ",;" \
+            and re.search(r"[A-Z0-9$\])]$", text[:pos]):
+        return 8                    # WRITE (15,10)A$X, A$[1]X, A$,XE: the String ROM's list, PRINT's error
                                     # for a missing separator (probe entry/ee_strings2)
     if keyword in ("WRITE", "OUTPUT") and 0 < pos < len(text) and before is None:
         return 6                    # WRITE (15,900);  WRITE (15,900)X;;  WRITE (15,10)A B
@@ -292,7 +298,7 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
 
 #: the functions a line may begin with: it is then read as an expression, the target
 #: of an assignment (LENZ=1 ERROR 15: LEN wants '('; SIN(X)=1 ERROR 5)
-_FUNCTION_FIRST = re.compile(r"(SIN|COS|TAN|ATN|EXP|LOG|LGT|SQR|ABS|INT|SGN|RND|LEN|POS|VAL|DET|RES|PI)")
+_FUNCTION_FIRST = re.compile(r"(SIN|COS|TAN|ATN|EXP|LOG|LGT|SQR|ABS|INT|SGN|RND|LEN|POS|VAL|DET|RES|PI|FN)")
 
 
 def _target_expression_error(text: str, statement_error) -> int | None:
@@ -301,8 +307,11 @@ def _target_expression_error(text: str, statement_error) -> int | None:
     caller's error: it is no variable)."""
     if statement_error is None:
         return None
-    target_text = text.split("=")[0]
+    target_text = re.split(r"(?<![<>])=", text)[0]      # A<=C$ is one relation
     code = statement_error("X=" + target_text)
+    if code == 7 and re.search(r"[<>]=", target_text) \
+            and statement_error("IF" + target_text + "THEN10") == 18:
+        code = 18                   # A<=C$: a string in the relation
     if code == 18 and re.match(r"[A-Z][0-9]?\$?(\[[^]]*\])?[-+*/^<>#]\$", target_text):
         return 6                    # A>$B=..., A#$[2,3]=..., A-$FN=: no operand after the
         #                             operator ($ begins none; firmware probe entry/ee_strings1)
@@ -352,6 +361,9 @@ def _string_operand(text: str, pos: int) -> bool:
     start = pos - 1 if text[pos:pos + 1] == "$" else pos
     if not re.match(r"[A-Z]\$", text[start:]) or start == 0:
         return False
+    if text[start - 1] == "," and depth_at(text, start) > 0 and not re.search(r"POS\([^()]*$", text[:start]) \
+            and re.search(r"[A-Z]\$?[\[(][^\[\]()]*$", text[:start]):
+        return True                 # LET B$[I,J$1]: a string as a subscript
     if text[start - 1] == "=" and (text.startswith("IF") or depth_at(text, start) > 0):
         return True                 # IF 1=A$ THEN 20, A$[2,3=B$: a string after a number's
         #                             relation (inside a subscript '=' is one)
@@ -392,7 +404,8 @@ def _statement_error(keyword: str | None, text: str, pos: int, expected: set[str
             return 25               # GOTO 0X10, GOTO X OOF 10: the expression wants OF
     if keyword == "RESTORE" and pos == len(keyword):
         return 4                    # RESTORE X
-    if keyword == "IF" and "THEN" in expected and not text.startswith("THEN", pos):
+    if keyword == "IF" and "THEN" in expected and not text.startswith("THEN", pos) \
+            and depth_at(text, pos) == 0:
         return 24                   # IF X=1 GOTO 100
     if keyword == "NEXT" and pos == len(keyword):
         return 27                   # NEXT, NEXT 5: no simple variable
@@ -436,6 +449,10 @@ def _tab_error(text: str, keyword: str | None, pos: int) -> int:
             if item_end:
                 # after a whole operand: PRINT 1 TAB 3 wants a separator (8), elsewhere
                 # the statement has ended (X=.5+2TAB, X=RTABD(1): ERROR 7)
+                if depth_at(text, i) > 0:
+                    return 16       # INPUT A$[2,5TAB]: the subscript wants its ']'
+                if keyword == "IF" and "THEN" not in text[:i]:
+                    return 24       # IF X#0TAB THEN 10: the relation is whole, THEN wanted
                 return 8 if keyword in LIST_STATEMENTS else 7
             return 6
         if re.match(r"[A-Z]\$", text[i + 3:]):
