@@ -131,9 +131,9 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
     if 0 < pos < len(text) and depth_at(text, pos) > 0 and re.match(_WORD_AFTER_OPERAND, text[pos:]) \
             and re.search(r"[A-Z0-9$\])]$", text[:pos]) and not re.search(r"(FN|[A-Z]{2})$", text[:pos]):
         return 16                   # B$[I,J LEN+1]: after an operand the subscript wants ']'
-    written = re.match(r"(WRITE|OUTPUT|ENTER)\([^(),]*,([0-9]+)\)", text)
+    written = re.match(r"(WRITE|OUTPUT|ENTER)\([^(),]*,([0-9]+)(?![0-9])", text)
     if written is not None and pos >= written.end() and not 1 <= int(written.group(2)) <= 9999:
-        return 4                    # WRITE (15,0)A$,[  ENTER (13,0)EA,B: the FORMAT line is read first
+        return 4                    # WRITE (15,0)A$,[  ENTER (13,0)EA,B  WRITE (152,00A$: the FORMAT line is read first
     second = _STRING_SECOND.search(text[:pos])
     if second is not None:
         if second.group(1) == "IF" and text[pos:pos + 1].isalpha():
@@ -156,7 +156,7 @@ def diagnose(text: str, err: UnexpectedInput, parses, prefix_error=None,
         return 6                    # X="A"-1: a quoted string is no numeric operand
     if keyword == "RESTORE" and before == 4:
         return 4                    # RESTORE 0, : the line number is wrong first
-    if text[:pos].endswith("FN") and not text[pos:pos + 1].isalpha():
+    if text[:pos].endswith("FN") and pos - 2 >= len(keyword or "") and not text[pos:pos + 1].isalpha():
         return 21                   # PRINT FN(1): no function letter
     if keyword in LIST_STATEMENTS and before == 6:
         return 6                    # DISP ,AB  PRINT A;,CB: the list before is wrong already
