@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from lark import Token, v_args
 
-from ..machine.memory import EMPTY_FREE_WORDS, NUMBER_WORDS
+from ..machine.memory import NUMBER_WORDS
 from ..numbers.errors import BasicError
 from . import ast
 from .expression_builder import ExpressionBuilder, string_value as _string_value
@@ -153,6 +153,11 @@ class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, Expre
     #: the largest subscript bound a numeric DIM takes (``DIM A[256]``, ``DIM K[256,2]``
     #: are stored, ``DIM A[257]`` is ERROR 4: firmware probe ``memory/dim_bounds``)
     MAX_ARRAY_BOUND = 256
+    #: the most words an array's elements may take: their count must fit in 15 bits
+    #: (``DIM A[90,91]``, 8190 elements, is stored, ``DIM C[128,64]``, 8192, and
+    #: ``DIM F[91,91]`` are ERROR 39: firmware probe ``memory/dim_words``); one that does
+    #: not fit the memory is ERROR 2 when RUN prepares the program
+    MAX_ARRAY_WORDS = 32767
 
     def dim_numeric(self, name, *bounds):
         if len(str(name)) > 1:
@@ -160,7 +165,7 @@ class StatementBuilder(RomStatements, MatrixStatements, PlotterStatements, Expre
         values = tuple(_int(b) for b in bounds)
         if any(not 1 <= b <= self.MAX_ARRAY_BOUND for b in values):
             raise BasicError(4)
-        if _elements(values) * NUMBER_WORDS > EMPTY_FREE_WORDS:
+        if _elements(values) * NUMBER_WORDS > self.MAX_ARRAY_WORDS:
             raise BasicError(39)
         return ast.DimItem(str(name), values)
 

@@ -198,6 +198,18 @@ class Machine(RunLoop, OperatorPanel, FunctionKeyPanel, DeviceStatements, Comman
         self.apply_trace()
         self.program_word_count = (stored_program_words(self.lines)
                                    + named_function_words(self))
+        if self.lines and self.free_words() < 0:
+            # the arrays and strings do not fit: ERROR 2 with no line, nothing made
+            # (firmware probes memory/dim_overflow*: DIM A[62,62], A[61,61],B[40])
+            self.prerun_error = BasicError(2)
+            self.plain_ops = []
+            self.lines = []
+            self.unallocated = True
+            self.arrays.clear()
+            self.strings.clear()
+            self.unset_scalars.clear()
+            self.program_word_count = stored_program_words(self.program.ordered()) \
+                + named_function_words(self)
         self.workspace_needs = compiler.workspace_needs() if self.lines else {}
         self.workspace_alarm = max(self.workspace_needs.values(), default=0)
         self.checked_ops = None
