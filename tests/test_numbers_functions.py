@@ -222,7 +222,7 @@ def test_arctangent_odd_and_bounded(x: Decimal) -> None:
 @pytest.mark.parametrize("name, args", [
     ("lgt", ("123.456",)), ("log", ("0.000314",)), ("exp", ("-2.5",)),
     ("sin", ("1.5", "DEG")), ("cos", ("400", "GRAD")), ("tan", ("0.7", "RAD")),
-    ("atn", ("-12.5", "DEG")), ("_products", ("1.00000000001", 37))])
+    ("atn", ("-12.5", "DEG"))])
 def test_a_remembered_value_is_the_one_computed_afresh(name, args):
     from hp9830.numbers import functions
     f = getattr(functions, name)
@@ -232,6 +232,21 @@ def test_a_remembered_value_is_the_one_computed_afresh(name, args):
         again = f(*values)
         fresh = f.__wrapped__(*values)
     assert first == again == fresh
+
+
+def test_the_powers_of_the_last_base_are_the_ones_computed_afresh():
+    from hp9830.numbers import functions, logarithms
+    with working_context():
+        a, b = Decimal("1.00000000001"), Decimal("-3.7")
+        for n in (37, 3, 37, 5):
+            for base in (a, b, a):
+                assert functions.whole_power(base, n) == logarithms.whole_power(base, n)
+        # an equal value in another object is computed again, and gives the same
+        assert functions.whole_power(Decimal("1.000000000010"), 37) == functions.whole_power(a, 37)
+        for _ in range(2):          # an overflow is raised each time, with its sign
+            with pytest.raises(F.Recoverable) as err:
+                functions.whole_power(Decimal("-70.6545906430"), 241)
+            assert err.value.code == 100 and err.value.value < 0
 
 
 def test_an_error_is_raised_again_each_time():

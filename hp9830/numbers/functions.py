@@ -7,9 +7,10 @@ register algorithms: :mod:`.roots` (SQR), :mod:`.logarithms` (EXP, LOG, LGT, the
 and :mod:`.trigonometry` (SIN, COS, TAN, ATN).
 
 Being pure, the functions whose routines take many register steps (EXP, LOG, LGT, the
-trigonometric functions, a whole power) remember their values for the last few thousand
-arguments: programs such as BODE take the logarithm of one frequency, or raise it to the
-same powers, several times over.  An error is not remembered; it is raised each time.
+trigonometric functions) remember their values for the last few thousand arguments, and a
+whole power those of its last base: programs such as BODE take the logarithm of one
+frequency, or raise it to the same powers, several times over.  An error is not
+remembered; it is raised each time.
 """
 from __future__ import annotations
 
@@ -72,18 +73,32 @@ def whole_power(a: Decimal, n: int) -> Decimal:
 #: the values remembered by each function (its last arguments)
 REMEMBERED = 4096
 
+#: the powers of the last base raised (the value object itself, looked at by identity:
+#: a fresh value's hash costs more than a few products), by exponent
+_last_base: list = [None, {}]
 
-@lru_cache(maxsize=REMEMBERED)
+
 def _products(a: Decimal, n: int) -> Decimal:
     """a^n by repeated products, range-checked: an overflow's substitute has the sign of
     the power, wherever in the products it happened ((-70.6545906430)↑241 is
-    -9.99999999999E99, firmware probe numbers2/p_pow)."""
+    -9.99999999999E99, firmware probe numbers2/p_pow).  The powers of the last base are
+    remembered (BODE raises one frequency to the same powers in four polynomials)."""
+    base, powers = _last_base
+    if a is base:
+        known = powers.get(n)
+        if known is not None:
+            return known
+    else:
+        powers = {}
+        _last_base[:] = a, powers
     try:
-        return logarithms.whole_power(a, n)     # each product is range-checked by ``mul``
+        result = logarithms.whole_power(a, n)   # each product is range-checked by ``mul``
     except Recoverable as r:
         if r.code == 100:
             raise Recoverable(100, huge(a < 0 and n % 2 == 1)) from None
         raise
+    powers[n] = result
+    return result
 
 
 def ranged(v: Decimal) -> Decimal:
