@@ -15,7 +15,8 @@ remembered; it is raised each time.
 from __future__ import annotations
 
 from decimal import Decimal
-from functools import lru_cache
+from functools import wraps
+from typing import Callable
 
 from . import logarithms, trigonometry
 from .roots import square_root
@@ -73,6 +74,25 @@ def whole_power(a: Decimal, n: int) -> Decimal:
 #: the values remembered by each function (its last arguments)
 REMEMBERED = 4096
 
+
+def remembered(f: Callable[..., Decimal]) -> Callable[..., Decimal]:
+    """``f(x)`` or ``f(x, unit)`` remembered for its last ``REMEMBERED`` arguments, found
+    by x's text (a fresh value's hash costs four times its text; an equal value written
+    otherwise is computed again, to the same result).  An error is raised each time."""
+    memo: dict[str, Decimal] = {}
+
+    @wraps(f)
+    def remembering(x: Decimal, *unit: str) -> Decimal:
+        key = f"{x} {unit[0]}" if unit else str(x)
+        value = memo.get(key)
+        if value is None:
+            value = f(x, *unit)
+            if len(memo) >= REMEMBERED:         # the oldest goes
+                del memo[next(iter(memo))]
+            memo[key] = value
+        return value
+    return remembering
+
 #: the powers of the last base raised (the value object itself, looked at by identity:
 #: a fresh value's hash costs more than a few products), by exponent
 _last_base: list = [None, {}]
@@ -117,7 +137,7 @@ def ranged(v: Decimal) -> Decimal:
 sqr = square_root
 
 
-@lru_cache(maxsize=REMEMBERED)
+@remembered
 def exp(x: Decimal) -> Decimal:
     if x > 1000:
         raise Recoverable(100, HUGE)
@@ -127,7 +147,7 @@ def exp(x: Decimal) -> Decimal:
     return ranged(mantissa.scaleb(tens))
 
 
-@lru_cache(maxsize=REMEMBERED)
+@remembered
 def log(x: Decimal) -> Decimal:
     if x < 0:
         raise BasicError(51)
@@ -136,7 +156,7 @@ def log(x: Decimal) -> Decimal:
     return logarithms.natural_log(x)
 
 
-@lru_cache(maxsize=REMEMBERED)
+@remembered
 def lgt(x: Decimal) -> Decimal:
     if x < 0:
         raise BasicError(51)
@@ -146,22 +166,22 @@ def lgt(x: Decimal) -> Decimal:
 
 
 # -- trigonometry (angle unit "RAD", "DEG" or "GRAD") -----------------------------------
-@lru_cache(maxsize=REMEMBERED)
+@remembered
 def sin(x: Decimal, unit: str) -> Decimal:
     return trigonometry.sine(x, unit)
 
 
-@lru_cache(maxsize=REMEMBERED)
+@remembered
 def cos(x: Decimal, unit: str) -> Decimal:
     return trigonometry.cosine(x, unit)
 
 
-@lru_cache(maxsize=REMEMBERED)
+@remembered
 def tan(x: Decimal, unit: str) -> Decimal:
     """TAN; at a pole the firmware gives its largest number, with no error (ar_limits)."""
     return trigonometry.tangent(x, unit)
 
 
-@lru_cache(maxsize=REMEMBERED)
+@remembered
 def atn(x: Decimal, unit: str) -> Decimal:
     return trigonometry.arctangent(x, unit)
