@@ -128,6 +128,10 @@ class DeviceStatements:
         the value)."""
         self._error_into_buffer(layout, printing=False)
 
+    def error_into_buffer(self, layout: PrintLayout) -> None:
+        """A recoverable error inside a ROM's display-buffer list (LABEL): as inside DISP."""
+        self._error_into_buffer(layout, printing=False)
+
     def _error_into_buffer(self, layout: PrintLayout, printing: bool) -> None:
         err = self.arith.pending
         if err is None or err.tail_from is not None:

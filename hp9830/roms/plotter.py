@@ -17,6 +17,7 @@ from ..devices.plotter import Plotter9862A
 from ..language import ast
 from ..machine.compiler import ROM_STATEMENTS, Compiler, Op
 from ..machine.device_statements import KeyboardWait
+from ..machine.errors import BasicError
 from ..machine.format_spec import format_label, write_lines
 from ..machine.formatting import PrintLayout
 
@@ -49,17 +50,19 @@ _PLOTTER_METHODS = {"SCALE": "scale", "XAXIS": "xaxis", "YAXIS": "yaxis", "PLOT"
                     "IPLOT": "iplot", "CPLOT": "cplot", "OFFSET": "offset", "PEN": "pen"}
 
 
-def label(machine, params: list[Decimal], spec, items) -> None:
+def label(machine, params: list[Decimal], spec, items, line: int | None = None) -> None:
     """LABEL (f,h,a,t,d) list: the character size, aspect, angle and distortion first, then
-    the text lettered from the pen's place."""
+    the text lettered from the pen's place (``line``: the statement's line number, for the
+    message of a recoverable error the display buffer gets)."""
     p = require_plotter(machine)
+    machine.print_line_number = line
     if params:
         height, aspect, angle = params[:3]
         distortion = params[3] if len(params) > 3 else None
         p.label_params(height=height, aspect=aspect, distortion=distortion,
                        angle=angle, unit=machine.arith.angle)
     if spec is None:
-        text, ends_open = label_line(machine, items)
+        text, ends_open = label_line(machine, items, p)
     elif items and not spec.has_field:
         # through a FORMAT with no numeric field: its literals, then the list as PRINT
         # lays it out from a fresh buffer, which the display shows, as WRITE does
@@ -77,7 +80,7 @@ def label(machine, params: list[Decimal], spec, items) -> None:
     p.label(text, open_=ends_open, listed=bool(items))
 
 
-def label_line(machine, items) -> tuple[str, bool]:
+def label_line(machine, items, p: Plotter9862A) -> tuple[str, bool]:
     """LABEL (*) list: the list laid out in the display buffer, the one PRINT and DISP
     build their lines in, from the column a DISP, PRINT or LABEL left open (``;`` ``,``):
     after ``LABEL "AB",`` ``DISP "XY";`` the next LABEL item stands in column 17 of the
@@ -85,7 +88,14 @@ def label_line(machine, items) -> tuple[str, bool]:
     (firmware probes rom_rules/label_cr_columns, label_cr_buffer).  The plotter gets the
     characters the LABEL adds, padding included, the printer none; where the buffer's
     line passes 72 columns it starts again, but the plotter's line does not break
-    (plot_label_long).  Returns the plotter's text and whether the line stays open."""
+    (plot_label_long).  A recoverable error of the statement (in its size or an item)
+    writes its message and two blanks into the buffer, as in DISP, and the list goes on
+    from there: the display shows the message, then the buffer (``ERROR 103 IN LINE 30
+    9.99999E+`` for ``LABEL (*)"A";1/0;"B"``); the plotter gets the padding the
+    list then makes (``LABEL (*)"C",LGT(0),"D"``: the ',' after the number pads from column 34
+    to 45).  The items are drawn as they are laid out: an error that ends the program
+    leaves the ones before it on the paper (firmware probe ``label_recoverable``).
+    Returns the plotter's text and whether the line stays open."""
     if not items:
         # a LABEL without a list leaves an open line as it is, else shows an empty line
         # (plot_label_display_a, _c, _g)
@@ -98,8 +108,13 @@ def label_line(machine, items) -> tuple[str, bool]:
     layout = machine.disp_layout
     sent: list[str] = []
     layout.route(72, lambda _: None, sent.append)
-    ends_open = machine.place_items(layout, items)
-    shown = layout.pending
+    machine.error_into_buffer(layout)               # an error of the size part
+    try:
+        ends_open = machine.place_items(layout, items, before_number=machine.error_into_buffer)
+    except BasicError:
+        p.label("".join(sent), open_=True, listed=True)
+        raise
+    shown = machine.print_error_display = layout.pending
     if ends_open:
         # the line is the LABEL's now: a PRINT line it continued stays open on the
         # printer at END, as after a DISP (``PRINT "T";`` ``LABEL "U";`` ``END``)
@@ -151,7 +166,8 @@ def _label(compiler: Compiler, index: int, st: ast.Label) -> Op:
     items = compiler.print_items(st.items)
     spec = compiler.format_spec(st.format_line)
     m = compiler.m
-    return lambda: label(m, [p() for p in params], spec(), items)
+    number = compiler.line_number(index)
+    return lambda: label(m, [p() for p in params], spec(), items, number)
 
 
 ROM_STATEMENTS.update({ast.PlotterCall: _plotter_call, ast.Label: _label})
