@@ -12,9 +12,11 @@ Everything here was read from the pen moves of the genuine firmware (see
   - the character space ``S`` = (l·cos θ·(d·(1/aspect)), l·sin θ·(1/aspect)): the
     line's own parts along and across, before they are rounded, times 1/aspect;
 
-  every product and quotient is the mainframe's (``numbers.arithmetic``): a product whose
-  mantissa reaches 10 is rounded on its 13th digit, else cut, a quotient is cut to 12
-  digits, so a part that falls on half a unit goes either way
+  the products l·cos θ and l·sin θ are cut to 12 digits, every other product and the
+  quotient are the mainframe's (``numbers.arithmetic``): a product whose mantissa reaches
+  10 is rounded on its 13th digit, else cut, a quotient is cut to 12 digits, so a part
+  that falls on half a unit goes either way (``rom_rules/label_half_trig``: 25 LABELs at
+  30°, 45°, 135°, 1 and 4 radians ... where rounding l·sin θ would move a part by a unit)
   (``rom_rules/label_half_units``): 1.29 % at aspect 2 is l = 214.999999999, times 0.5
   rounded to a space of 107.5, drawn as 108; 1.83 % gives 304.999999999 · 0.5 =
   152.499999999, drawn as 152; 0.735 % is a line of 7.35 · 1.66666666666 = 12.2499999999|51
@@ -98,7 +100,8 @@ class CharacterCell:
         mul, div = unit_ops.mul, unit_ops.div
         line = mul(h, UNITS_PER_PERCENT)
         c, s = _trig(TRUNCATE.plus(Decimal(angle)), unit)
-        along, across = mul(line, c), mul(line, s)
+        # the products by the cosine and the sine are cut (rom_rules/label_half_trig)
+        along, across = TRUNCATE.multiply(line, c), TRUNCATE.multiply(line, s)
         line_x, line_y = -mul(across, d), along
         per_aspect = div(Decimal(1), aspect)
         space_x, space_y = mul(along, mul(d, per_aspect)), mul(across, per_aspect)
