@@ -253,16 +253,19 @@ class DeviceStatements:
                 raise KeyboardWait("waiting for INPUT, and the keyboard script has no more answers")
             if action.kind == "stop" or (action.kind == "keys" and action.keys[0] == "STOP"):
                 raise StopPressed
-            if action.kind not in ("value", "type"):
+            if action.kind not in ("value", "type", "cont"):
                 raise ScriptError(f"keyboard script line {action.line}: the machine waits for INPUT "
                                   f"but the script gives @{action.kind.upper()}")
-            self.display.type_keys(action.text)
+            # CONT at an INPUT is the answer CONT, not a number: asked again
+            # (tests/plotter_firmware/thesis/GRAPH_zero_magnitude)
+            text = "CONT" if action.kind == "cont" else action.text
+            self.display.type_keys(text)
             if any(is_text for is_text, _ in remaining):
-                prompt = self._string_rom_answer(action.text, remaining, line)
+                prompt = self._string_rom_answer(text, remaining, line)
                 if remaining:
                     self.display.show(prompt)
                 continue
-            pieces = split_answer(action.text)
+            pieces = split_answer(text)
             prompt = "?"
             while pieces and remaining:
                 is_text, setter = remaining[0]
