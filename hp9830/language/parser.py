@@ -279,22 +279,23 @@ def _operand_parses(text: str) -> bool:
     return True
 
 
-def _operand_error(text: str) -> int | None:
-    """The entry error of text read as one expression (None: it is one)."""
+def _entry_error(parse, text: str) -> int | None:
+    """The entry error ``parse`` finds in text (None: it takes it)."""
     try:
-        parse_operand(text)
+        parse(text)
     except BasicError as err:
         return err.code
     return None
+
+
+def _operand_error(text: str) -> int | None:
+    """The entry error of text read as one expression (None: it is one)."""
+    return _entry_error(parse_operand, text)
 
 
 def _statement_error(text: str) -> int | None:
     """The entry error of text typed as a statement (None: it is taken)."""
-    try:
-        parse_statement(text)
-    except BasicError as err:
-        return err.code
-    return None
+    return _entry_error(parse_statement, text)
 
 
 def _parses(text: str) -> bool:
