@@ -82,7 +82,6 @@ class MatrixROM:
         target = self.m.arrays.get(st.target)
         if target is None:
             raise BasicError(41)
-        ar = self.m.arith
         op = st.op
         if op in ("con", "zer", "idn"):
             if dims:
