@@ -76,33 +76,31 @@ REMEMBERED = 4096
 
 
 def remembered(f: Callable[..., Decimal]) -> Callable[..., Decimal]:
-    """``f(x)`` or ``f(x, unit)`` remembered for its last ``REMEMBERED`` arguments, found
-    by x's text (a fresh value's hash costs four times its text; an equal value written
-    otherwise is computed again, to the same result).  An error is raised each time."""
-    memo: dict[str, Decimal] = {}
+    """``f(x)`` or ``f(x, unit)`` (x and an angle unit) remembered for up to
+    ``REMEMBERED`` arguments at a time, found by x's text (a fresh value's hash costs four
+    times its text; an equal value written otherwise is computed again, to the same
+    result).  An error is raised each time."""
+    memo: dict = {}
 
     @wraps(f)
-    def remembering(x: Decimal, *unit: str) -> Decimal:
-        key = f"{x} {unit[0]}" if unit else str(x)
+    def remembering(x: Decimal, *unit) -> Decimal:
+        key = (str(x), unit[0]) if unit else str(x)
         value = memo.get(key)
         if value is None:
             value = f(x, *unit)
-            if len(memo) >= REMEMBERED:         # the oldest goes
-                del memo[next(iter(memo))]
+            if len(memo) >= REMEMBERED:         # full: it starts again
+                memo.clear()
             memo[key] = value
         return value
     return remembering
-
-#: the powers of the last base raised (the value object itself, looked at by identity:
-#: a fresh value's hash costs more than a few products), by exponent
-_last_base: list = [None, {}]
 
 
 def _products(a: Decimal, n: int) -> Decimal:
     """a^n by repeated products, range-checked: an overflow's substitute has the sign of
     the power, wherever in the products it happened ((-70.6545906430)↑241 is
     -9.99999999999E99, firmware probe numbers2/p_pow).  The powers of the last base are
-    remembered (BODE raises one frequency to the same powers in four polynomials)."""
+    remembered by the value object itself (BODE raises one frequency to the same powers
+    in four polynomials); a base met afresh costs no more than its products."""
     base, powers = _last_base
     if a is base:
         known = powers.get(n)
@@ -119,6 +117,10 @@ def _products(a: Decimal, n: int) -> Decimal:
         raise
     powers[n] = result
     return result
+
+
+#: the last base raised (looked at by identity) and its powers, by exponent
+_last_base: list = [None, {}]
 
 
 def ranged(v: Decimal) -> Decimal:
